@@ -1,0 +1,1 @@
+"""jaco_hand_teleop Python package."""

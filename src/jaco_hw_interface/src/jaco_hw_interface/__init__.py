@@ -1,0 +1,1 @@
+"""jaco_hw_interface Python package."""

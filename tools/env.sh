@@ -1,0 +1,9 @@
+# Environment for running the workspace: the venv first on PATH (it wraps Debian's python3), then the
+# catkin devel space. Source it from the repository root or any directory: `source tools/env.sh`.
+_jht_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+export PATH="$_jht_root/.venv/bin:/usr/bin:$PATH"
+# shellcheck disable=SC1091
+source "$_jht_root/devel/setup.bash"
+export ROS_HOME="${ROS_HOME:-$_jht_root/.make/ros_home}"
+export PYTHONDONTWRITEBYTECODE=1
+unset _jht_root
