@@ -4,6 +4,8 @@ _jht_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 export PATH="$_jht_root/.venv/bin:/usr/bin:$PATH"
 # shellcheck disable=SC1091
 source "$_jht_root/devel/setup.bash"
+# the rostest files and their test nodes form the (unbuilt) package jaco_teleop_tests
+export ROS_PACKAGE_PATH="$_jht_root/tests/integration:$ROS_PACKAGE_PATH"
 export ROS_HOME="${ROS_HOME:-$_jht_root/.make/ros_home}"
 export PYTHONDONTWRITEBYTECODE=1
 unset _jht_root

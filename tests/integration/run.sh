@@ -12,7 +12,7 @@ for launch in "$here"/*.test; do
   [[ -n "$filter" && "$name" != *"$filter"* ]] && continue
   echo "[rostest] $name"
   start=$(date +%s)
-  if timeout 600 rostest --text "$launch" >"$ROS_LOG_DIR/$name.out" 2>&1 && grep -q "SUCCESS" "$ROS_LOG_DIR/$name.out"; then
+  if timeout 600 rostest --text jaco_teleop_tests "$(basename "$launch")" >"$ROS_LOG_DIR/$name.out" 2>&1 && grep -q "SUCCESS" "$ROS_LOG_DIR/$name.out"; then
     passed=$((passed + 1)); echo "[rostest] $name: passed ($(( $(date +%s) - start )) s)"
   else
     failed=$((failed + 1)); failed_names+=("$name")
