@@ -1,0 +1,231 @@
+"""The regulator step (thesis ch. 2.2.2, 5.2): joint state + latest hand observation + time -> joint velocity
+command, gripper command and status. Pure: no rospy, time is passed in, the arm model is any object with the
+:class:`~jaco_hand_teleop.kinematic_chain.KinematicChain` API (fk, jacobian, lower, upper, velocity_limits, dof).
+
+Every path that is not "engaged with good input" ends in :meth:`Regulator._stop`: a controlled deceleration at
+``joint_acceleration_limit`` to zero. The output never contains NaN."""
+from dataclasses import dataclass
+from typing import Optional, Tuple
+
+import numpy as np
+from scipy.spatial.transform import Rotation
+
+from jaco_hand_teleop.control.camera_mapping import CameraMapping
+from jaco_hand_teleop.control.controllers import make_controller
+from jaco_hand_teleop.control.engage_state_machine import EngagePhase, EngageStateMachine
+from jaco_hand_teleop.control.joystick_speed_law import joystick_velocity
+from jaco_hand_teleop.control.motion_limits import cap_speed, limit_acceleration
+from jaco_hand_teleop.control.one_euro_filter import OneEuroFilter
+from jaco_hand_teleop.control.open_close_hysteresis import OpenCloseHysteresis
+from jaco_hand_teleop.control.orientation_smoother import OrientationSmoother
+from jaco_hand_teleop.control.pose_error import pose_error
+from jaco_hand_teleop.control.regulator_config import RegulatorConfig
+from jaco_hand_teleop.control.teleop_status import TeleopState
+from jaco_hand_teleop.control.velocity_ik import inverse_condition, solve_velocity_ik, task_jacobian
+from jaco_hand_teleop.hand_observation import HandObservation
+
+FULL_TASK_DOF = 6
+
+
+@dataclass(frozen=True)
+class RegulatorOutput:
+    """One step's result; poses are 4x4 in the robot base frame, palm positions in the camera's optical frame."""
+
+    joint_velocity: np.ndarray                  # [rad/s] arm joints in chain order
+    gripper: Optional[float]                    # [0 open .. 1 closed], None = no command yet
+    state: TeleopState
+    message: str
+    manipulability: float                       # [0..1] inverse condition number of the task Jacobian
+    tool_pose: Optional[np.ndarray] = None      # current tool pose
+    target_pose: Optional[np.ndarray] = None    # tracking target (tracking mode, engaged)
+    palm: Optional[np.ndarray] = None           # filtered palm [m, camera frame]
+    joystick_centre: Optional[np.ndarray] = None  # dead-zone sphere centre [m, camera frame] (joystick, engaged)
+
+
+class Regulator:
+    """Holds the regulator's internal state between :meth:`step` calls; :meth:`reset` returns to idle."""
+
+    def __init__(self, chain, config: RegulatorConfig):
+        self.chain, self.config = chain, config
+        self.period = 1.0 / config.rate_hz
+        self.position_only = chain.dof < FULL_TASK_DOF
+        self.mapping = CameraMapping.from_xyz_rpy(config.camera_xyz, config.camera_rpy, config.motion_scale)
+        self.velocity_limits = np.asarray(chain.velocity_limits, float) * config.joint_velocity_fraction
+        self.ik_settings = config.ik_settings()
+        self.controller = make_controller(config.controller, config.p_gain, config.pi_k_i, config.pi_k_p)
+        self.palm_filter = OneEuroFilter(config.filter_min_cutoff, config.filter_beta, config.filter_d_cutoff)
+        self.orientation_filter = OrientationSmoother(config.orientation_filter_min_cutoff,
+                                                      config.orientation_filter_beta, config.filter_d_cutoff)
+        self.hysteresis = OpenCloseHysteresis(config.gripper_switch_frames, config.min_confidence)
+        self.engage = EngageStateMachine(config.engage_dwell, config.engage_still_radius, config.disengage_distance)
+        self.reset()
+
+    def reset(self) -> None:
+        """Forget everything: idle, zero command, no gripper command."""
+        self.command = np.zeros(self.chain.dof)
+        self.gripper: Optional[float] = None
+        self.manipulability = 0.0
+        self._last_now: Optional[float] = None
+        self._last_stamp: Optional[float] = None
+        self._palm: Optional[np.ndarray] = None
+        self._palm_rotation: Optional[Rotation] = None
+        self._tool_at_engage: Optional[np.ndarray] = None
+        self._palm_rotation_at_engage: Optional[Rotation] = None
+        self.engage.phase, self.engage.centre = EngagePhase.IDLE, None
+        self.controller.reset()
+        self.palm_filter.reset()
+        self.orientation_filter.reset()
+        self.hysteresis.reset()
+
+    # ------------------------------------------------------------------ step
+    def step(self, q: Optional[np.ndarray], hand: Optional[HandObservation], now: float) -> RegulatorOutput:
+        """One control cycle at time ``now`` [s] with joint positions ``q`` [rad] (chain order; None = unknown)
+        and the latest hand observation (None = none received yet)."""
+        dt = self._advance_clock(now)
+        if q is None:
+            return self._stop(TeleopState.ERROR, "no joint state", dt)
+        q = np.asarray(q, float).ravel()
+        if q.shape != (self.chain.dof,) or not np.all(np.isfinite(q)):
+            return self._stop(TeleopState.ERROR, f"unusable joint state (need {self.chain.dof} finite values)", dt)
+        tool = self.chain.fk(q)
+        jac = self.chain.jacobian(q)
+        self.manipulability = inverse_condition(task_jacobian(jac, self.position_only,
+                                                              self.ik_settings.orientation_length))
+        palm, problem = self._read_hand(hand, now)
+        if problem is not None:
+            self.engage.update(None, now)
+            return self._stop(problem[0], problem[1], dt, tool)
+        if self.engage.update(palm, now):
+            self._on_engage(tool)
+        phase = self.engage.phase
+        if phase == EngagePhase.ENGAGING:
+            return self._stop(TeleopState.ENGAGING, "hold the hand still to engage", dt, tool)
+        if phase != EngagePhase.ENGAGED:
+            return self._stop(TeleopState.HAND_LOST, "hand moved beyond the clutch distance: hold still to "
+                              "re-engage", dt, tool)
+        self.gripper = self.config.gripper_open_value if self.hysteresis.is_open else self.config.gripper_closed_value
+        if self.config.mode == "tracking":
+            twist, target = self._tracking_twist(tool)
+        else:
+            twist, target = self._joystick_twist(tool), None
+        return self._move(q, jac, twist, dt, tool, target)
+
+    # ------------------------------------------------------------- pieces
+    def _advance_clock(self, now: float) -> float:
+        """Time since the previous step [s], the nominal period on the first step or when time went backwards."""
+        last, self._last_now = self._last_now, float(now)
+        if last is None or not np.isfinite(now) or now <= last:
+            return self.period
+        return min(now - last, 5.0 * self.period)
+
+    def _read_hand(self, hand: Optional[HandObservation], now: float):
+        """(filtered palm [m, camera frame] or None, None) for usable input, else (None, (state, message))."""
+        engaged_before = self.engage.phase in (EngagePhase.ENGAGED, EngagePhase.LOST)
+        absent_state = TeleopState.HAND_LOST if engaged_before else TeleopState.IDLE
+        if hand is None:
+            return None, (absent_state, "no hand observation received yet")
+        if not hand.is_finite() or not np.isfinite(now):
+            self._forget_hand()
+            return None, (TeleopState.ERROR, "hand observation contains NaN or inf")
+        age = now - hand.stamp
+        if abs(age) > self.config.hand_timeout:
+            self._forget_hand()
+            return None, (TeleopState.HAND_LOST, f"hand observation is {age * 1e3:.0f} ms old "
+                                                 f"(timeout {self.config.hand_timeout * 1e3:.0f} ms)")
+        if not hand.present or hand.confidence < self.config.min_confidence:
+            self._forget_hand()
+            return None, (absent_state, "no hand in view" if not hand.present else
+                          f"hand confidence {hand.confidence:.2f} below {self.config.min_confidence:.2f}")
+        if hand.stamp != self._last_stamp:
+            self._last_stamp = hand.stamp
+            self._palm = self.palm_filter(hand.position, hand.stamp)
+            if hand.orientation_confidence >= self.config.orientation_min_confidence:
+                self._palm_rotation = self.orientation_filter(hand.orientation, hand.stamp)
+            self.hysteresis.update(hand.is_open, hand.open_confidence)
+        return self._palm, None
+
+    def _forget_hand(self) -> None:
+        """Drop the filters' history, so the next engage starts from fresh observations."""
+        self._last_stamp, self._palm, self._palm_rotation = None, None, None
+        self.palm_filter.reset()
+        self.orientation_filter.reset()
+
+    def _on_engage(self, tool: np.ndarray) -> None:
+        """Identify the palm pose now with the tool pose now (thesis 2.1) and start the controller afresh."""
+        self._tool_at_engage = tool.copy()
+        self._palm_rotation_at_engage = self._palm_rotation
+        self.controller.reset()
+
+    def _target_rotation(self) -> np.ndarray:
+        """Tool orientation target: the engage orientation, turned by the palm's rotation since engage when
+        orientation tracking is on and the palm orientation is known."""
+        held = self._tool_at_engage[:3, :3]
+        if not self.config.track_orientation or self._palm_rotation is None \
+                or self._palm_rotation_at_engage is None:
+            return held
+        change = (self._palm_rotation * self._palm_rotation_at_engage.inv()).as_matrix()
+        return self.mapping.rotation_change(change) @ held
+
+    def _tracking_twist(self, tool: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
+        """Controller output for e = t − w, as a twist [m/s, rad/s] (3-vector for the position-only task)."""
+        target = np.eye(4)
+        target[:3, 3] = self._tool_at_engage[:3, 3] + self.mapping.displacement(self._palm - self.engage.centre)
+        target[:3, :3] = self._target_rotation()
+        error = pose_error(target, tool)
+        if self.position_only:
+            error = error[:3]
+        return self.controller.update(error) / self.period, target
+
+    def _joystick_twist(self, tool: np.ndarray) -> np.ndarray:
+        """Linear velocity from the palm's offset off the sphere centre; orientation held (P, ``p_gain``)."""
+        cfg = self.config
+        offset = self.mapping.rotation @ (self._palm - self.engage.centre)
+        linear = joystick_velocity(offset, cfg.joystick_radius, cfg.joystick_ramp, cfg.joystick_max_speed)
+        if self.position_only:
+            return linear
+        target = tool.copy()
+        target[:3, :3] = self._tool_at_engage[:3, :3]
+        return np.concatenate([linear, cfg.p_gain / self.period * pose_error(target, tool)[3:]])
+
+    def _move(self, q: np.ndarray, jac: np.ndarray, twist: np.ndarray, dt: float, tool: np.ndarray,
+              target: Optional[np.ndarray]) -> RegulatorOutput:
+        """Limit the twist, solve the velocity IK, limit acceleration; status from what limited the motion."""
+        cfg = self.config
+        linear, linear_scale = cap_speed(twist[:3], cfg.tool_speed_cap)
+        scale = linear_scale
+        if twist.size == 6:
+            angular, angular_scale = cap_speed(twist[3:], cfg.tool_angular_speed_cap)
+            scale = min(linear_scale, angular_scale)
+            twist = twist * scale  # one factor for both parts: the direction is kept
+        else:
+            twist = linear
+        ik = solve_velocity_ik(self.chain.jacobian, q, twist, self.chain.lower, self.chain.upper,
+                               self.velocity_limits, self.ik_settings, jac)
+        self.controller.saturated(scale * ik.singularity_scale * ik.velocity_scale)
+        self.command = limit_acceleration(ik.joint_velocity, self.command, cfg.joint_acceleration_limit, dt)
+        mode_state = TeleopState.TRACKING if cfg.mode == "tracking" else TeleopState.JOYSTICK
+        if ik.singularity_scale < 1.0:
+            state, message = TeleopState.SINGULARITY, f"slowing near a singularity (speed x{ik.singularity_scale:.2f})"
+        elif ik.blocked_joints:
+            names = ", ".join(self.chain.joint_names[i] for i in ik.blocked_joints)
+            state, message = TeleopState.JOINT_LIMIT, f"stopped at the limit margin: {names}"
+        else:
+            state, message = mode_state, cfg.mode
+        return self._output(state, message, tool, target)
+
+    def _stop(self, state: TeleopState, message: str, dt: float,
+              tool: Optional[np.ndarray] = None) -> RegulatorOutput:
+        """Decelerate to zero at the acceleration limit."""
+        self.command = limit_acceleration(np.zeros(self.chain.dof), self.command,
+                                          self.config.joint_acceleration_limit, dt)
+        return self._output(state, message, tool, None)
+
+    def _output(self, state: TeleopState, message: str, tool: Optional[np.ndarray],
+                target: Optional[np.ndarray]) -> RegulatorOutput:
+        if not np.all(np.isfinite(self.command)):
+            self.command = np.zeros(self.chain.dof)
+            state, message = TeleopState.ERROR, "non-finite command replaced by zero"
+        engaged = self.engage.phase == EngagePhase.ENGAGED
+        centre = self.engage.centre if engaged and self.config.mode == "joystick" else None
+        return RegulatorOutput(self.command.copy(), self.gripper, state, message, self.manipulability, tool, target,
+                               None if self._palm is None else self._palm.copy(), centre)

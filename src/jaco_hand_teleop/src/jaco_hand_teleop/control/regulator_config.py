@@ -1,0 +1,84 @@
+"""Every parameter of the regulator node, declared once (defaults, units, ranges); values in config/regulator.yaml."""
+from dataclasses import dataclass
+from typing import Tuple
+
+from jaco_hand_teleop.config_loading import param
+from jaco_hand_teleop.control.controllers import CONTROLLER_CHOICES
+from jaco_hand_teleop.control.velocity_ik import VelocityIkSettings
+
+MODE_CHOICES = ("tracking", "joystick")
+
+
+@dataclass(frozen=True)
+class RegulatorConfig:
+    """Regulator parameters; see config/regulator.yaml for what each one means."""
+
+    # robot model
+    urdf: str = param("j2n6s300", doc="a jaco_description variant name or a URDF file path")
+    base_link: str = param("j2n6s300_link_base")
+    tip_link: str = param("j2n6s300_end_effector")
+    # loop
+    rate_hz: float = param(100.0, unit="Hz", low=10.0, high=1000.0)
+    mode: str = param("tracking", choices=MODE_CHOICES)
+    controller: str = param("p", choices=CONTROLLER_CHOICES)
+    p_gain: float = param(0.04, unit="per step", low=0.0, high=1.0, low_open=True)
+    pi_k_i: float = param(-0.2154, unit="per step", low=-1.0, high=1.0)
+    pi_k_p: float = param(0.3197, unit="per step", low=0.0, high=1.0, low_open=True)
+    track_orientation: bool = param(False)
+    # camera -> robot base
+    camera_frame: str = param("camera_depth_optical_frame")
+    camera_xyz: Tuple[float, ...] = param((0.0, 0.0, 0.4), unit="m", length=3, low=-10.0, high=10.0)
+    camera_rpy: Tuple[float, ...] = param((-1.5707963, 0.0, -1.5707963), unit="rad", length=3, low=-6.3, high=6.3)
+    motion_scale: float = param(0.5, unit="1", low=0.0, high=5.0, low_open=True)
+    # hand input
+    hand_timeout: float = param(0.1, unit="s", low=0.0, high=2.0, low_open=True)
+    joint_state_timeout: float = param(0.1, unit="s", low=0.0, high=2.0, low_open=True)
+    min_confidence: float = param(0.3, unit="1", low=0.0, high=1.0)
+    orientation_min_confidence: float = param(0.5, unit="1", low=0.0, high=1.0)
+    filter_min_cutoff: float = param(1.0, unit="Hz", low=0.0, low_open=True)
+    filter_beta: float = param(5.0, unit="Hz per m/s", low=0.0)
+    filter_d_cutoff: float = param(1.0, unit="Hz", low=0.0, low_open=True)
+    orientation_filter_min_cutoff: float = param(1.0, unit="Hz", low=0.0, low_open=True)
+    orientation_filter_beta: float = param(0.5, unit="Hz per rad/s", low=0.0)
+    gripper_switch_frames: int = param(3, unit="frames", low=1, high=100)
+    gripper_open_value: float = param(0.0, unit="1", low=0.0, high=1.0)
+    gripper_closed_value: float = param(1.0, unit="1", low=0.0, high=1.0)
+    # engage and clutch
+    engage_dwell: float = param(0.5, unit="s", low=0.0, high=10.0)
+    engage_still_radius: float = param(0.02, unit="m", low=0.0, high=0.5, low_open=True)
+    disengage_distance: float = param(0.35, unit="m", low=0.0, high=5.0)
+    # joystick
+    joystick_radius: float = param(0.05, unit="m", low=0.0, high=1.0)
+    joystick_ramp: float = param(0.10, unit="m", low=0.0, high=1.0, low_open=True)
+    joystick_max_speed: float = param(0.10, unit="m/s", low=0.0, high=0.25)
+    # limits
+    tool_speed_cap: float = param(0.15, unit="m/s", low=0.0, high=0.25, low_open=True)
+    tool_angular_speed_cap: float = param(1.0, unit="rad/s", low=0.0, high=3.0, low_open=True)
+    joint_acceleration_limit: float = param(2.0, unit="rad/s^2", low=0.0, high=50.0, low_open=True)
+    joint_velocity_fraction: float = param(1.0, unit="1", low=0.0, high=1.0, low_open=True)
+    joint_limit_margin: float = param(0.05, unit="rad", low=0.0, high=0.5)
+    # velocity IK
+    orientation_length: float = param(0.2, unit="m", low=0.0, high=2.0, low_open=True)
+    ik_regularization: float = param(1e-3, unit="m/s", low=0.0, high=1.0)
+    damping_max: float = param(0.05, unit="m/s", low=0.0, high=1.0)
+    singular_slow: float = param(0.04, unit="1", low=0.0, high=1.0, low_open=True)
+    singular_stop: float = param(0.01, unit="1", low=0.0, high=1.0)
+    null_space_gain: float = param(0.3, unit="rad/s", low=0.0, high=5.0)
+    # outputs
+    status_rate_hz: float = param(2.0, unit="Hz", low=0.1, high=100.0)
+    marker_rate_hz: float = param(10.0, unit="Hz", low=0.0, high=100.0)
+
+    def __post_init__(self):
+        if self.singular_stop >= self.singular_slow:
+            raise ValueError(f"singular_stop ({self.singular_stop}) must be below singular_slow "
+                             f"({self.singular_slow})")
+        if self.damping_max < self.ik_regularization:
+            raise ValueError(f"damping_max ({self.damping_max}) must be at least ik_regularization "
+                             f"({self.ik_regularization})")
+
+    def ik_settings(self) -> VelocityIkSettings:
+        """The velocity-IK part of this config."""
+        return VelocityIkSettings(orientation_length=self.orientation_length, regularization=self.ik_regularization,
+                                  damping_max=self.damping_max, singular_slow=self.singular_slow,
+                                  singular_stop=self.singular_stop, joint_limit_margin=self.joint_limit_margin,
+                                  null_space_gain=self.null_space_gain)
