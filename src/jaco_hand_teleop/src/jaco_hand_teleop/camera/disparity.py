@@ -1,0 +1,31 @@
+"""The Kinect v1's 11-bit raw disparity and its relation to depth (OpenKinect's calibration).
+
+depth [m] = 1 / (RAW_SCALE * raw + RAW_OFFSET); raw 2047 (and anything at or beyond the pole of that formula)
+means "no reading". One raw step is RAW_SCALE * depth^2 [m], so depth resolution falls with distance squared:
+about 1.5 mm at 0.7 m and 28 mm at 3 m.
+"""
+import numpy as np
+
+RAW_SCALE = -0.0030711016     # [1/m per raw count]
+RAW_OFFSET = 3.3309495161     # [1/m]
+RAW_INVALID = 2047            # the Kinect's "no reading" value
+_RAW_MAX_VALID = 1083         # the largest raw value with a positive finite depth (the formula's pole is ~1084.6)
+
+
+def disparity_to_mm(raw: np.ndarray) -> np.ndarray:
+    """Depth [mm] (uint16, 0 = no reading) for raw 11-bit disparities (any integer array)."""
+    raw = np.asarray(raw)
+    valid = raw <= _RAW_MAX_VALID
+    inv = RAW_SCALE * np.where(valid, raw, 0).astype(np.float32) + np.float32(RAW_OFFSET)
+    mm = np.rint(np.float32(1000.0) / inv)
+    return np.where(valid, mm, 0).astype(np.uint16)
+
+
+def mm_to_disparity(depth_mm: np.ndarray) -> np.ndarray:
+    """Raw 11-bit disparities (uint16) of depths [mm]; 0 mm (no reading) and depths beyond the sensor's
+    representable range (raw outside 0..1083) give RAW_INVALID."""
+    mm = np.asarray(depth_mm, np.float32)
+    with np.errstate(divide="ignore"):
+        raw = np.rint((np.float32(1000.0) / mm - np.float32(RAW_OFFSET)) / np.float32(RAW_SCALE))
+    ok = (mm > 0) & (raw >= 0) & (raw <= _RAW_MAX_VALID)
+    return np.where(ok, raw, RAW_INVALID).astype(np.uint16)

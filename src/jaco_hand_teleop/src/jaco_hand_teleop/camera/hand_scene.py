@@ -1,0 +1,146 @@
+"""What the synthetic camera sees: a hand pose, the user's arm, torso and head, and a furnished living room.
+
+All positions are in the camera optical frame (x right, y down, z forward) [m]. The defaults are a typical
+living room: the user stands about 1.1 m from the camera, right hand raised in front, wall 3.2 m away.
+"""
+import math
+from dataclasses import dataclass, field
+from typing import List, Optional, Tuple
+
+import numpy as np
+from scipy.spatial.transform import Rotation
+
+from jaco_hand_teleop.camera.hand_model import hand_primitives, wrist_point
+from jaco_hand_teleop.camera.intrinsics import KINECT_V1_DEPTH, CameraIntrinsics
+from jaco_hand_teleop.camera.primitives import AxisBox, Capsule, Ellipsoid, Part, Vec3
+
+# Palm facing the camera, fingers up: palm x = -y_cam, palm y = -x_cam, palm z = -z_cam.
+FACING_CAMERA = (math.sqrt(0.5), -math.sqrt(0.5), 0.0, 0.0)
+
+FOREARM_LENGTH = 0.26      # [m] wrist to elbow
+FOREARM_RADIUS = 0.030     # [m]
+UPPER_ARM_RADIUS = 0.042   # [m]
+TORSO_SEMI_AXES = (0.19, 0.30, 0.12)   # [m] half width, half height, half depth
+HEAD_SEMI_AXES = (0.080, 0.110, 0.095)  # [m]
+SHOULDER_IN_TORSO = (-0.16, -0.24, 0.0)  # [m] right shoulder relative to the torso centre (camera axes)
+HEAD_ABOVE_TORSO = 0.43    # [m] torso centre to head centre, upwards
+
+LIVING_ROOM_FURNITURE = (
+    AxisBox(centre=(1.05, 0.62, 2.6), half_size=(0.55, 0.33, 0.45)),    # sofa, right
+    AxisBox(centre=(-1.2, 0.20, 2.9), half_size=(0.30, 0.75, 0.20)),    # shelf, left
+    AxisBox(centre=(0.55, 0.72, 1.7), half_size=(0.30, 0.23, 0.25)),    # low table
+)
+
+
+@dataclass(frozen=True)
+class HandPose:
+    """Palm centre ``position`` [m], palm frame ``orientation`` (quaternion x, y, z, w; z = palm normal out of the
+    palm, x = towards the middle finger), ``openness`` 0 = fist .. 1 = open, all in the camera frame."""
+
+    position: Vec3 = (0.0, 0.0, 0.7)
+    orientation: Tuple[float, float, float, float] = FACING_CAMERA
+    openness: float = 1.0
+
+    @property
+    def is_open(self) -> bool:
+        """True for an open hand (openness >= 0.5)."""
+        return self.openness >= 0.5
+
+
+@dataclass(frozen=True)
+class Scene:
+    """One instant of the synthetic world. ``hand`` None = no hand in view (the body may still be there)."""
+
+    hand: Optional[HandPose] = field(default_factory=HandPose)
+    forearm: bool = True
+    forearm_direction: Optional[Vec3] = None      # unit vector wrist -> elbow; None = down/back (0, 0.6, 0.8)
+    torso: bool = True
+    torso_depth_offset: float = 0.40              # [m] palm centre to the torso's front, along z
+    torso_lateral_offset: Tuple[float, float] = (0.18, 0.30)  # [m] torso centre minus palm centre, camera x/y
+    body_position: Vec3 = (0.15, 0.30, 1.2)       # [m] torso front centre when there is no hand
+    head: bool = True
+    furniture: bool = True
+    furniture_boxes: Tuple[AxisBox, ...] = LIVING_ROOM_FURNITURE
+    room: bool = True
+    wall_distance: float = 3.2                    # [m] back wall, along z
+    floor_height: float = 1.0                     # [m] floor below the camera (along +y)
+    side_wall_x: float = 1.9                      # [m] side walls at x = +/- this
+
+
+def _torso_front(scene: Scene) -> np.ndarray:
+    if scene.hand is None:
+        return np.asarray(scene.body_position, float)
+    p = np.asarray(scene.hand.position, float)
+    return p + np.array([scene.torso_lateral_offset[0], scene.torso_lateral_offset[1], scene.torso_depth_offset])
+
+
+def body_primitives(scene: Scene) -> List:
+    """The hand, arm, torso and head primitives of ``scene`` (the room is rendered separately)."""
+    prims = []
+    torso_centre = _torso_front(scene) + np.array([0.0, 0.0, TORSO_SEMI_AXES[2]])
+    if scene.hand is not None:
+        h = scene.hand
+        prims += hand_primitives(h.position, h.orientation, h.openness)
+        if scene.forearm:
+            direction = np.asarray(scene.forearm_direction if scene.forearm_direction is not None
+                                   else (0.0, 0.6, 0.8), float)
+            direction = direction / np.linalg.norm(direction)
+            wrist = wrist_point(h.position, h.orientation)
+            elbow = wrist + FOREARM_LENGTH * direction
+            prims.append(Capsule(wrist, elbow, FOREARM_RADIUS, Part.FOREARM))
+            if scene.torso:
+                prims.append(Capsule(elbow, torso_centre + np.array(SHOULDER_IN_TORSO), UPPER_ARM_RADIUS,
+                                     Part.UPPER_ARM))
+    if scene.torso:
+        prims.append(Ellipsoid(torso_centre, np.eye(3), np.array(TORSO_SEMI_AXES), Part.TORSO))
+    if scene.head:
+        head_centre = torso_centre + np.array([0.0, -HEAD_ABOVE_TORSO, 0.0])
+        prims.append(Ellipsoid(head_centre, np.eye(3), np.array(HEAD_SEMI_AXES), Part.HEAD))
+    return prims
+
+
+def _tilted(rng: np.random.Generator, max_angle_deg: float) -> Tuple[float, float, float, float]:
+    angles = rng.uniform(-max_angle_deg, max_angle_deg, 3)   # about camera x (pitch), y (yaw), z (roll)
+    rot = Rotation.from_euler("xyz", angles, degrees=True) * Rotation.from_quat(FACING_CAMERA)
+    return tuple(float(v) for v in rot.as_quat())
+
+
+def random_scene(rng: np.random.Generator, distance=(0.5, 1.2), max_angle_deg: float = 40.0,
+                 p_absent: float = 0.1, p_closed: float = 0.5, p_partial: float = 0.1,
+                 torso_depth=(0.05, 0.6), forearm_toward_camera_deg: float = 45.0,
+                 intrinsics: CameraIntrinsics = KINECT_V1_DEPTH) -> Scene:
+    """A random scene for tests and benchmarks.
+
+    The palm centre lies in the image at ``distance`` [m] (a range), tilted up to ``max_angle_deg`` about each
+    camera axis; with ``p_partial`` it lies within 25 px of the image border (fingers or palm cut off); it is a
+    fist (openness 0..0.15) with ``p_closed``, else open (0.85..1). With ``p_absent`` there is no hand (half of
+    those scenes still show the body). The forearm points down and back, or up to
+    ``forearm_toward_camera_deg`` towards the camera; the torso front is ``torso_depth`` [m] behind the palm.
+    """
+    furniture = bool(rng.random() < 0.8)
+    if rng.random() < p_absent:
+        body = bool(rng.random() < 0.5)
+        return Scene(hand=None, torso=body, head=body, furniture=furniture,
+                     body_position=(float(rng.uniform(-0.3, 0.3)), float(rng.uniform(0.1, 0.4)),
+                                    float(rng.uniform(0.8, 1.6))))
+    z = float(rng.uniform(*distance))
+    if rng.random() < p_partial:
+        edge = int(rng.integers(4))
+        u = rng.uniform(0, 25) if edge == 0 else intrinsics.width - 1 - rng.uniform(0, 25) if edge == 1 \
+            else rng.uniform(0, intrinsics.width - 1)
+        v = rng.uniform(0, 25) if edge == 2 else intrinsics.height - 1 - rng.uniform(0, 25) if edge == 3 \
+            else rng.uniform(0, intrinsics.height - 1)
+    else:
+        u = rng.uniform(0.2, 0.8) * intrinsics.width
+        v = rng.uniform(0.2, 0.8) * intrinsics.height
+    position = tuple(float(c) for c in intrinsics.back_project(u, v, z))
+    closed = rng.random() < p_closed
+    openness = float(rng.uniform(0.0, 0.15) if closed else rng.uniform(0.85, 1.0))
+    elevation = np.radians(rng.uniform(-forearm_toward_camera_deg, 55.0))   # > 0: backwards, < 0: towards camera
+    side = rng.uniform(-0.4, 0.4)
+    direction = (float(side), float(np.cos(elevation)), float(np.sin(elevation)))
+    return Scene(hand=HandPose(position, _tilted(rng, max_angle_deg), openness), forearm_direction=direction,
+                 torso_depth_offset=float(rng.uniform(*torso_depth)),
+                 torso_lateral_offset=(float(rng.uniform(0.1, 0.3)), float(rng.uniform(0.2, 0.4))),
+                 head=bool(rng.random() < 0.9), furniture=furniture)
+
