@@ -1,0 +1,58 @@
+# Parameters of the regulator node (jaco_hand_teleop/scripts/regulator); declared, with ranges, in
+# jaco_hand_teleop/control/regulator_config.py. Loaded as the node's private parameters (launch/regulator.launch).
+regulator:
+  # --- robot model
+  urdf: j2n6s300                 # jaco_description variant (j2n6s300, jaco_v1, thesis) or a URDF file path
+  base_link: j2n6s300_link_base  # chain base link (the command's and markers' frame)
+  tip_link: j2n6s300_end_effector  # chain tip link (the tool)
+  # --- loop
+  rate_hz: 100.0                 # [Hz] command rate (Kinova's SDK wants 100 Hz streaming)
+  mode: tracking                 # tracking | joystick (thesis 2.1)
+  controller: p                  # p | pi (the thesis's recursive PI, eq. 5.31)
+  p_gain: 0.04                   # [1 per step] fraction of the error corrected each step (x rate_hz = 4 1/s)
+  pi_k_i: -0.2154                # [1 per step] K_I of u(i) = K_I u(i-1) + K_I (e(i) - e(i-1)) + K_P e(i)
+  pi_k_p: 0.3197                 # [1 per step] K_P of the same
+  track_orientation: false       # true: 6-DOF arms also follow the palm's rotation (when the detector knows it)
+  # --- camera -> robot base (static tf base_link -> camera_frame is published from these)
+  camera_frame: camera_depth_optical_frame
+  camera_xyz: [0.0, 0.0, 0.4]    # [m] camera origin in the base frame
+  camera_rpy: [-1.5707963, 0.0, -1.5707963]  # [rad] fixed-axis roll, pitch, yaw: optical z = +x_base (faces the
+                                 # user standing in front of the robot), optical x = -y_base, optical y = -z_base
+  motion_scale: 0.5              # [1] tool displacement per palm displacement
+  # --- hand input
+  hand_timeout: 0.1              # [s] older observations stop the arm (about 3 camera frames)
+  joint_state_timeout: 0.1       # [s] older joint states stop the arm
+  min_confidence: 0.3            # [0..1] observations less sure to be a hand count as "no hand"
+  orientation_min_confidence: 0.5  # [0..1] palm orientation used only above this
+  filter_min_cutoff: 1.0         # [Hz] One Euro filter on the palm position: cutoff when still
+  filter_beta: 5.0               # [Hz per m/s] ... cutoff increase with speed (less lag when moving)
+  filter_d_cutoff: 1.0           # [Hz] ... cutoff of the speed estimate
+  orientation_filter_min_cutoff: 1.0  # [Hz] same for the palm orientation
+  orientation_filter_beta: 0.5   # [Hz per rad/s]
+  gripper_switch_frames: 3       # [frames] open/closed must hold this long before the gripper follows
+  gripper_open_value: 0.0        # [0..1] gripper command for an open hand
+  gripper_closed_value: 1.0      # [0..1] gripper command for a closed fist
+  # --- engage and clutch
+  engage_dwell: 0.5              # [s] hand still this long engages
+  engage_still_radius: 0.02      # [m] "still" = palm within this distance of where the dwell began
+  disengage_distance: 0.35       # [m] palm farther than this from the engage point disengages (0 = never)
+  # --- joystick mode
+  joystick_radius: 0.05          # [m] dead-zone sphere around the engage point
+  joystick_ramp: 0.10            # [m] beyond the sphere the speed rises over this distance ...
+  joystick_max_speed: 0.10       # [m/s] ... to this tool speed
+  # --- limits
+  tool_speed_cap: 0.15           # [m/s] tool linear speed (the Jaco's top speed; at most 0.25)
+  tool_angular_speed_cap: 1.0    # [rad/s] tool angular speed
+  joint_acceleration_limit: 2.0  # [rad/s^2] per joint; also the deceleration of every stop
+  joint_velocity_fraction: 1.0   # [0..1] of the URDF velocity limits
+  joint_limit_margin: 0.05       # [rad] motion outwards stops this far from a joint limit
+  # --- velocity IK (damped least squares)
+  orientation_length: 0.2        # [m] a rad/s of tool rotation weighs like this many m/s
+  ik_regularization: 0.001       # [m/s] always-on damping
+  damping_max: 0.05              # [m/s] damping when moving towards a singularity at singular_stop
+  singular_slow: 0.04            # [0..1] inverse condition number where motion towards a singularity slows
+  singular_stop: 0.01            # [0..1] ... and where it stops
+  null_space_gain: 0.3           # [rad/s] joint centring speed for redundant arms
+  # --- outputs
+  status_rate_hz: 2.0            # [Hz] status is published on every change and at least at this rate
+  marker_rate_hz: 10.0           # [Hz] rviz markers (0 = none)
