@@ -1,0 +1,143 @@
+"""The simulation backend: any arm's URDF in PyBullet, velocity-controlled under the URDF's effort and velocity
+limits, physics stepped at its own fixed rate up to the time each ``read`` is given, on a table with an object to
+grasp."""
+import math
+import os
+import tempfile
+from dataclasses import dataclass
+from typing import Dict, List
+
+import numpy as np
+
+from jaco_hand_teleop.config_loading import param
+from jaco_hand_teleop.errors import HardwareError
+from jaco_hw_interface.backend_registry import register_backend
+from jaco_hw_interface.jaco_defaults import KINOVA_HOME
+from jaco_hw_interface.pybullet_scene import SceneBodies, build_scene
+from jaco_hw_interface.robot_hw import RobotHW
+
+MAX_CATCH_UP = 0.25  # [s] of physics stepped at most per read, so a stalled loop does not freeze in catch-up
+
+
+@dataclass(frozen=True)
+class PyBulletConfig:
+    gui: bool = param(False, doc="open PyBullet's window (needs a display)")
+    physics_rate: float = param(240.0, unit="Hz", low=50.0, high=10000.0, doc="fixed physics step rate")
+    gravity: float = param(9.81, unit="m/s^2", low=0.0, high=20.0)
+    initial_position: tuple = param(KINOVA_HOME, unit="rad", doc="arm joints at start, arm order")
+    default_effort: float = param(30.0, unit="N m", low=0.0, low_open=True,
+                                  doc="motor effort for joints whose URDF gives none")
+    table: bool = param(True, doc="add the table and the graspable object")
+    table_center: tuple = param((0.1, -0.3), unit="m", length=2, doc="table centre (x, y) in the base frame")
+    table_size: tuple = param((1.0, 1.0, 0.04), unit="m", length=3, low=0.01, doc="table (x, y, thickness)")
+    table_top: float = param(0.0, unit="m", low=-2.0, high=2.0, doc="table top height in the base frame")
+    object_position: tuple = param((0.25, -0.45), unit="m", length=2, doc="graspable cube (x, y) on the table")
+    object_size: float = param(0.05, unit="m", low=0.01, high=0.2, doc="cube edge")
+    object_mass: float = param(0.05, unit="kg", low=0.001, high=2.0)
+    friction: float = param(1.5, low=0.0, high=10.0, doc="lateral friction of fingers, cube and table")
+
+
+@register_backend("pybullet")
+class PyBulletBackend(RobotHW):
+    """Simulated arm. ``read(time)`` advances physics to ``time`` [s] (the first read starts the clock), so
+    the simulation follows whatever clock the loop uses, wall or simulated."""
+
+    Config = PyBulletConfig
+
+    def init(self, config: PyBulletConfig, time: float) -> None:
+        import pybullet
+        from pybullet_utils.bullet_client import BulletClient
+        self.config = config
+        try:
+            self.client = BulletClient(connection_mode=pybullet.GUI if config.gui else pybullet.DIRECT)
+        except Exception as exc:  # pybullet raises bare errors (e.g. no display for the GUI)
+            raise HardwareError(f"PyBullet cannot start ({exc}); use gui: false without a display") from None
+        self.client.setGravity(0, 0, -config.gravity)
+        self.dt = 1.0 / config.physics_rate
+        self.client.setTimeStep(self.dt)
+        with tempfile.NamedTemporaryFile("w", suffix=".urdf", delete=False) as stream:
+            stream.write(self.urdf_text)
+        try:
+            self.robot = self.client.loadURDF(stream.name, useFixedBase=True,
+                                              flags=pybullet.URDF_USE_INERTIA_FROM_FILE)
+        except Exception as exc:
+            raise HardwareError(f"PyBullet cannot load the URDF: {exc}") from None
+        finally:
+            os.unlink(stream.name)
+        self._lighten_massless_links()
+        index = {self.client.getJointInfo(self.robot, i)[1].decode(): i
+                 for i in range(self.client.getNumJoints(self.robot))}
+        self.arm_ids = [index[name] for name in self.limits.arm.names]
+        self.finger_ids = [index[name] for name in self.limits.fingers.names]
+        self.arm_effort = self._efforts(self.limits.arm.effort)
+        self.finger_effort = self._efforts(self.limits.fingers.effort)
+        start = config.initial_position
+        if len(start) != self.limits.arm.count:
+            raise HardwareError(f"initial_position has {len(start)} values, the arm has {self.limits.arm.count}")
+        for joint, q in zip(self.arm_ids, start):
+            self.client.resetJointState(self.robot, joint, float(q))
+        for joint, q in zip(self.finger_ids, self.limits.fingers.lower):
+            self.client.resetJointState(self.robot, joint, float(q))
+        for link in self.finger_ids:
+            self.client.changeDynamics(self.robot, link, lateralFriction=config.friction)
+        self.scene = self._scene() if config.table else None
+        self.sim_time = None
+        self.steps = 0
+        self.write(time, 0.0)  # hold still until the first real command
+        self.read(time, 0.0)
+
+    def _lighten_massless_links(self) -> None:
+        """PyBullet gives a link without <inertial> (frames like the end effector) 1 kg and 1 kg m^2, which makes
+        the wrist sluggish; give such links a negligible mass instead."""
+        for link in range(self.client.getNumJoints(self.robot)):
+            mass, _, inertia = self.client.getDynamicsInfo(self.robot, link)[:3]
+            if mass == 1.0 and tuple(inertia) == (1.0, 1.0, 1.0):
+                self.client.changeDynamics(self.robot, link, mass=1e-4, localInertiaDiagonal=[1e-9] * 3)
+
+    def _efforts(self, efforts: np.ndarray) -> List[float]:
+        return [float(e) if math.isfinite(e) else self.config.default_effort for e in efforts]
+
+    def _scene(self) -> SceneBodies:
+        c = self.config
+        scene = build_scene(self.client, c.table_center, c.table_size, c.table_top, c.object_position,
+                            c.object_size, c.object_mass, c.friction)
+        for link in range(-1, self.arm_ids[0] + 1):  # the base and the first moving link stand on the table
+            self.client.setCollisionFilterPair(scene.table, self.robot, -1, link, 0)
+        return scene
+
+    def read(self, time: float, period: float) -> None:
+        if self.sim_time is None:
+            self.sim_time = float(time)
+        steps = min(int(math.floor((time - self.sim_time) / self.dt + 1e-9)), int(MAX_CATCH_UP / self.dt))
+        for _ in range(max(steps, 0)):
+            self.client.stepSimulation()
+        self.steps += max(steps, 0)
+        self.sim_time = max(self.sim_time + max(steps, 0) * self.dt, float(time) - MAX_CATCH_UP)
+        arm = self.client.getJointStates(self.robot, self.arm_ids)
+        fingers = self.client.getJointStates(self.robot, self.finger_ids)
+        s = self.state
+        s.arm_position, s.arm_velocity, s.arm_effort = (np.array([j[k] for j in arm]) for k in (0, 1, 3))
+        s.finger_position, s.finger_velocity, s.finger_effort = (np.array([j[k] for j in fingers]) for k in (0, 1, 3))
+        s.stamp = float(time)
+
+    def write(self, time: float, period: float) -> None:
+        self.client.setJointMotorControlArray(self.robot, self.arm_ids, self.client.VELOCITY_CONTROL,
+                                              targetVelocities=[float(v) for v in self.command.velocity],
+                                              forces=self.arm_effort)
+        targets = self.limits.finger_positions(self.command.gripper)
+        for joint, target, effort, speed in zip(self.finger_ids, targets, self.finger_effort,
+                                                self.limits.fingers.velocity):
+            self.client.setJointMotorControl2(self.robot, joint, self.client.POSITION_CONTROL,
+                                              targetPosition=float(target), force=effort,
+                                              maxVelocity=float(speed) if math.isfinite(speed) else 10.0)
+
+    def object_position(self) -> np.ndarray:
+        """The graspable cube's centre [m] in the base frame (for tests and the demo)."""
+        return np.array(self.client.getBasePositionAndOrientation(self.scene.graspable)[0])
+
+    def close(self) -> None:
+        self.client.disconnect()
+
+    def diagnostics(self) -> Dict[str, str]:
+        return {"physics rate [Hz]": f"{self.config.physics_rate:g}", "physics steps": str(self.steps),
+                "simulated time [s]": f"{(self.sim_time or 0.0):.3f}"}

@@ -1,0 +1,140 @@
+"""The control cycle around a backend: commands, hold/resume, homing, trajectories, faults and reconnection."""
+import math
+
+import numpy as np
+import pytest
+
+from hw_support import ARM, IntegratingBackend, TEST_URDF, test_limits
+from jaco_hw_interface.hardware_loop import HardwareLoop, LoopMode
+from jaco_hw_interface.robot_hw import CommandError, CommandMode
+
+PERIOD = 0.01
+HOME = (0.5, -0.4, 1.0)
+
+
+def _loop(start=(0.0, 0.0, 0.0)):
+    backend = IntegratingBackend(test_limits(), TEST_URDF)
+    backend.init({"start": start}, 0.0)
+    return HardwareLoop(backend, watchdog_timeout=0.05, home=HOME, homing_speed_fraction=0.5,
+                        reconnect_interval=1.0), backend
+
+
+def _run(loop, t0, seconds, velocity=None):
+    t = t0
+    for _ in range(int(round(seconds / PERIOD))):
+        t = round(t + PERIOD, 9)
+        if velocity is not None:
+            loop.command_velocity(velocity, t)
+        result = loop.update(t, PERIOD)
+    return t, result
+
+
+def test_velocity_command_integrates_into_motion():
+    loop, backend = _loop()
+    _run(loop, 0.0, 1.0, velocity=[0.2, -0.1, 0.3])
+    assert backend.state.arm_position.tolist() == pytest.approx([0.2, -0.1, 0.3])
+
+
+def test_commands_stop_then_the_arm_stops_within_timeout_plus_a_period():
+    loop, backend = _loop()
+    t, _ = _run(loop, 0.0, 0.5, velocity=[0.2, 0.0, 0.0])
+    last_command = t
+    t, _ = _run(loop, t, 0.2)
+    moving = [w for w, v, _ in backend.writes if w > last_command and v[0] != 0.0]
+    assert moving and max(moving) - last_command < 0.05
+    assert all(v[0] == 0.0 for w, v, _ in backend.writes if w >= last_command + 0.05)
+    assert loop.watchdog.trips == 1
+
+
+@pytest.mark.parametrize("bad", [[0.1, math.nan, 0.0], [0.1, 0.2], [0.1] * 4])
+def test_bad_velocity_commands_are_refused_with_the_reason(bad):
+    loop, _ = _loop()
+    with pytest.raises(CommandError, match="NaN|expected 3 .*shoulder, elbow, wrist"):
+        loop.command_velocity(bad, 0.0)
+    assert loop.counters["rejected_commands"] == 1
+
+
+def test_hold_stops_and_refuses_motion_until_resume():
+    loop, backend = _loop()
+    t, _ = _run(loop, 0.0, 0.1, velocity=[0.2, 0.0, 0.0])
+    loop.hold()
+    t, result = _run(loop, t, 0.02)
+    assert result.mode is LoopMode.HOLDING and result.command.velocity.tolist() == [0, 0, 0]
+    for refused in (lambda: loop.command_velocity([0.1, 0, 0], t), lambda: loop.home(t),
+                    lambda: loop.command_gripper(1.0), lambda: loop.command_trajectory(ARM, [(1.0, [0, 0, 0])], t)):
+        with pytest.raises(CommandError, match="on hold"):
+            refused()
+    loop.resume()
+    t, result = _run(loop, t, 0.02)
+    assert result.command.velocity.tolist() == [0, 0, 0]  # a command from before the hold does not come back
+    _run(loop, t, 0.1, velocity=[0.2, 0.0, 0.0])
+    assert backend.command.velocity[0] == pytest.approx(0.2)
+
+
+def test_home_reaches_the_home_position_at_bounded_speed_then_stops():
+    loop, backend = _loop(start=(0.0, 0.0, 0.0))
+    duration = loop.home(0.0)
+    # slowest joint: wrist, 1.0 rad at 0.5 * 0.8 rad/s = 2.5 s
+    assert duration == pytest.approx(2.5)
+    with pytest.raises(CommandError, match="trajectory is running"):
+        loop.command_velocity([0.1, 0, 0], 0.0)
+    t, _ = _run(loop, 0.0, 2.6)
+    assert backend.state.arm_position.tolist() == pytest.approx(HOME, abs=1e-6)
+    speeds = np.abs([v for _, v, _ in backend.writes])
+    assert np.all(speeds <= np.array([1.0, 0.5, 0.8]) * 0.5 + 1e-9)
+    assert loop.plan is None and backend.command.velocity.tolist() == [0, 0, 0]
+
+
+def test_homing_turns_continuous_joints_the_short_way():
+    loop, backend = _loop(start=(0.5 + 2 * math.pi - 0.1, -0.4, 1.0))
+    assert loop.home(0.0) == pytest.approx(0.1 / 0.5)
+
+
+def test_trajectory_in_any_joint_order_is_followed():
+    loop, backend = _loop()
+    loop.command_trajectory(["wrist", "shoulder", "elbow"], [(1.0, [0.3, 0.2, 0.1]), (2.0, [0.3, 0.4, 0.1])], 0.0)
+    _run(loop, 0.0, 1.0)
+    # the plan starts at the first cycle (0.01 s) and each cycle commands where it is one period later:
+    # the write at 1.0 s reaches the plan's 1.0 s point
+    assert backend.state.arm_position.tolist() == pytest.approx([0.2, 0.1, 0.3], abs=1e-6)
+    _run(loop, 1.0, 1.1)
+    assert backend.state.arm_position.tolist() == pytest.approx([0.4, 0.1, 0.3], abs=1e-6)
+
+
+@pytest.mark.parametrize("names, points, reason", [
+    (["shoulder", "elbow"], [(1.0, [0, 0])], "exactly the arm joints"),
+    (list(ARM), [(1.0, [0, 0, math.nan])], "finite"),
+    (list(ARM), [(1.0, [0, 0, 0]), (0.5, [0, 0, 0])], "strictly increasing"),
+    (list(ARM), [], "no points")])
+def test_bad_trajectories_are_refused(names, points, reason):
+    loop, _ = _loop()
+    with pytest.raises(CommandError, match=reason):
+        loop.command_trajectory(names, points, 0.0)
+    assert loop.plan is None
+
+
+def test_fault_stops_then_reconnects_into_hold_without_moving():
+    loop, backend = _loop()
+    t, _ = _run(loop, 0.0, 0.1, velocity=[0.2, 0.0, 0.0])
+    backend.fail_reads, backend.fail_reconnects = 1, 1
+    t = round(t + PERIOD, 9)
+    result = loop.update(t, PERIOD)
+    assert result.mode is LoopMode.FAULT and "link lost" in result.fault
+    assert backend.writes[-1][1].tolist() == [0, 0, 0]   # the stop written on the fault
+    writes_at_fault = len(backend.writes)
+    with pytest.raises(CommandError, match="hardware fault"):
+        loop.resume()
+    t, result = _run(loop, t, 0.99)     # before the first reconnection attempt: no device access
+    assert len(backend.writes) == writes_at_fault and result.mode is LoopMode.FAULT
+    t, result = _run(loop, t, 1.0)      # first attempt fails, the loop stays in FAULT
+    assert result.mode is LoopMode.FAULT and "still no link" in loop.last_fault
+    t, result = _run(loop, t, 1.0)      # the second succeeds: on hold, stopped
+    assert result.mode is LoopMode.HOLDING and loop.counters == dict(rejected_commands=0, faults=1, reconnects=1)
+    assert all(v.tolist() == [0, 0, 0] for _, v, _ in backend.writes[writes_at_fault:])
+
+
+def test_shutdown_writes_a_stop_and_closes():
+    loop, backend = _loop()
+    _run(loop, 0.0, 0.1, velocity=[0.2, 0.1, 0.0])
+    loop.shutdown(0.2)
+    assert backend.writes[-1][1].tolist() == [0, 0, 0] and backend.closed
