@@ -1,0 +1,216 @@
+/* A stand-in for Kinova's USBCommandLayerUbuntu.so with the same C ABI and struct layouts, for tests without an arm.
+ *
+ * It integrates the commanded joint velocities like the arm's 100 Hz trajectory FIFO (each ANGULAR_VELOCITY point
+ * is 10 ms of motion, at most 2000 queued), records every call and every point received (with CLOCK_MONOTONIC
+ * time), and injects faults set by FakeKinova_SetFaults() or the FAKE_KINOVA_FAULTS environment variable:
+ *   "start1015=N"  the first N GetDevices calls find no device (result ERROR_NO_DEVICE_FOUND)
+ *   "nodevice=1"   GetDevices never finds a device
+ *   "comm1022=K"   from the K-th SendAdvanceTrajectory on, every arm call fails with ERROR_COMM_TIMEOUT until
+ *                  InitAPI runs again (after the first "reinitfail=M" InitAPI calls, which fail with 1015)
+ * Build: gcc -shared -fPIC -o USBCommandLayerUbuntu.so fake_kinova_sdk.c -lm
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#define NO_ERROR_KINOVA 1
+#define ERROR_NO_DEVICE_FOUND 1015
+#define ERROR_COMM_TIMEOUT 1022
+#define ERROR_API_NOT_INITIALIZED 2101
+#define ANGULAR_VELOCITY 8
+#define POSITION_MODE 1
+#define FIFO_POINTS 2000
+#define POINT_DURATION 0.01
+#define MAX_RECORDS 20000
+#define FINGER_SPEED 6800.0f /* [ticks/s] */
+
+typedef struct { float Actuator1, Actuator2, Actuator3, Actuator4, Actuator5, Actuator6, Actuator7; } AngularInfo;
+typedef struct { float Finger1, Finger2, Finger3; } FingersPosition;
+typedef struct { float X, Y, Z, ThetaX, ThetaY, ThetaZ; } CartesianInfo;
+typedef struct { AngularInfo Actuators; FingersPosition Fingers; } AngularPosition;
+typedef struct {
+    int Type; float Delay; CartesianInfo CartesianPosition; AngularInfo Actuators; int HandMode;
+    FingersPosition Fingers;
+} UserPosition;
+typedef struct { float p[9]; } Limitation;
+typedef struct { UserPosition Position; int LimitationsActive; int SynchroType; Limitation Limitations; } TrajectoryPoint;
+typedef struct {
+    char SerialNumber[20]; char Model[20]; int VersionMajor, VersionMinor, VersionRelease, DeviceType, DeviceID;
+} KinovaDevice;
+typedef struct { unsigned char flags[14]; } QuickStatus;
+typedef struct { float values[15]; } SensorsInfo;
+
+static struct {
+    int initialised, control, active, inits;
+    double angles[7], velocity[7];      /* [deg], [deg/s] */
+    float fingers[3], finger_target[3]; /* [ticks] */
+    int fifo;                           /* queued points */
+    double fifo_velocity[FIFO_POINTS][7];
+    double last_update;                 /* [s] monotonic */
+    int max_fifo;
+    int sends, get_devices_calls;
+    int fault_start1015, fault_nodevice, fault_comm1022, fault_reinitfail, comm_down;
+    char calls[8192];
+    TrajectoryPoint records[MAX_RECORDS];
+    double record_times[MAX_RECORDS];
+    int nrecords;
+    int parsed_env;
+} S = {.angles = {275.29, 167.58, 57.41, 240.83, 82.84, 75.82}};
+
+static double now(void) {
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
+static void log_call(const char *name) {
+    if (strlen(S.calls) + strlen(name) + 2 < sizeof S.calls) { strcat(S.calls, name); strcat(S.calls, ","); }
+}
+
+int FakeKinova_SetFaults(const char *spec) {
+    S.parsed_env = 1; /* faults set by the test replace those of the environment */
+    S.fault_start1015 = S.fault_nodevice = S.fault_comm1022 = S.fault_reinitfail = S.comm_down = 0;
+    if (!spec) return 0;
+    const char *names[] = {"start1015=", "nodevice=", "comm1022=", "reinitfail="};
+    int *slots[] = {&S.fault_start1015, &S.fault_nodevice, &S.fault_comm1022, &S.fault_reinitfail};
+    for (int i = 0; i < 4; i++) {
+        const char *at = strstr(spec, names[i]);
+        if (at) *slots[i] = atoi(at + strlen(names[i]));
+    }
+    return 1;
+}
+
+static void parse_env_once(void) {
+    if (!S.parsed_env) { S.parsed_env = 1; FakeKinova_SetFaults(getenv("FAKE_KINOVA_FAULTS")); }
+}
+
+/* Play the FIFO forward to the present: each point moves the joints for 10 ms at its velocity. */
+static void advance(void) {
+    double t = now();
+    if (S.last_update == 0.0) S.last_update = t;
+    double elapsed = t - S.last_update;
+    while (elapsed > 0.0 && S.fifo > 0) {
+        double dt = elapsed < POINT_DURATION ? elapsed : POINT_DURATION;
+        for (int j = 0; j < 7; j++) { S.velocity[j] = S.fifo_velocity[0][j]; S.angles[j] += S.velocity[j] * dt; }
+        elapsed -= POINT_DURATION;
+        S.fifo--;
+        memmove(S.fifo_velocity[0], S.fifo_velocity[1], sizeof(S.fifo_velocity[0]) * S.fifo);
+    }
+    if (S.fifo == 0) memset(S.velocity, 0, sizeof S.velocity);
+    for (int f = 0; f < 3; f++) {
+        float step = FINGER_SPEED * (float)(t - S.last_update), d = S.finger_target[f] - S.fingers[f];
+        S.fingers[f] += fabsf(d) < step ? d : (d > 0 ? step : -step);
+    }
+    S.last_update = t;
+}
+
+static int arm_ready(void) {
+    if (!S.initialised) return ERROR_API_NOT_INITIALIZED;
+    if (S.comm_down) return ERROR_COMM_TIMEOUT;
+    return NO_ERROR_KINOVA;
+}
+
+int InitAPI(void) {
+    parse_env_once();
+    log_call("InitAPI");
+    S.inits++;
+    if (S.comm_down && S.fault_reinitfail > 0) { S.fault_reinitfail--; return ERROR_NO_DEVICE_FOUND; }
+    S.comm_down = 0;
+    S.initialised = 1;
+    return NO_ERROR_KINOVA;
+}
+int CloseAPI(void) { log_call("CloseAPI"); S.initialised = S.control = S.active = 0; return NO_ERROR_KINOVA; }
+int RefresDevicesList(void) { log_call("RefresDevicesList"); return S.initialised ? NO_ERROR_KINOVA : ERROR_API_NOT_INITIALIZED; }
+
+int GetDevices(KinovaDevice devices[20], int *result) {
+    log_call("GetDevices");
+    S.get_devices_calls++;
+    if (!S.initialised) { *result = ERROR_API_NOT_INITIALIZED; return 0; }
+    if (S.fault_nodevice || S.fault_start1015 > 0) {
+        if (S.fault_start1015 > 0) S.fault_start1015--;
+        *result = ERROR_NO_DEVICE_FOUND;
+        return 0;
+    }
+    memset(devices, 0, sizeof(KinovaDevice));
+    strcpy(devices[0].SerialNumber, "PJ00900006161250001");
+    strcpy(devices[0].Model, "JACO2_6DOF");
+    devices[0].VersionMajor = 6; devices[0].VersionMinor = 2; devices[0].VersionRelease = 5;
+    *result = NO_ERROR_KINOVA;
+    return 1;
+}
+int SetActiveDevice(KinovaDevice device) {
+    log_call("SetActiveDevice");
+    if (!S.initialised) return ERROR_API_NOT_INITIALIZED;
+    S.active = strcmp(device.SerialNumber, "PJ00900006161250001") == 0;
+    return S.active ? NO_ERROR_KINOVA : ERROR_NO_DEVICE_FOUND;
+}
+int StartControlAPI(void) { log_call("StartControlAPI"); int r = arm_ready(); if (r == 1) S.control = 1; return r; }
+int StopControlAPI(void) { log_call("StopControlAPI"); S.control = 0; return arm_ready(); }
+int SetAngularControl(void) { log_call("SetAngularControl"); return arm_ready(); }
+int SetCartesianControl(void) { log_call("SetCartesianControl"); return arm_ready(); }
+int InitFingers(void) { log_call("InitFingers"); return arm_ready(); }
+int MoveHome(void) { log_call("MoveHome"); return arm_ready(); }
+int EraseAllTrajectories(void) { log_call("EraseAllTrajectories"); int r = arm_ready(); if (r == 1) S.fifo = 0; return r; }
+
+static int get_info(AngularPosition *out, int what) {
+    int r = arm_ready();
+    if (r != NO_ERROR_KINOVA) return r;
+    advance();
+    float *a = &out->Actuators.Actuator1;
+    for (int j = 0; j < 7; j++) a[j] = (float)(what == 0 ? S.angles[j] : what == 1 ? S.velocity[j] : 0.5 * (j + 1));
+    out->Fingers.Finger1 = S.fingers[0]; out->Fingers.Finger2 = S.fingers[1]; out->Fingers.Finger3 = S.fingers[2];
+    return NO_ERROR_KINOVA;
+}
+int GetAngularPosition(AngularPosition *p) { return get_info(p, 0); }
+int GetAngularVelocity(AngularPosition *p) { return get_info(p, 1); }
+int GetAngularForce(AngularPosition *p) { return get_info(p, 2); }
+int GetAngularCurrent(AngularPosition *p) { return get_info(p, 2); }
+int GetQuickStatus(QuickStatus *q) { memset(q, 0, sizeof *q); return arm_ready(); }
+int GetSensorsInfo(SensorsInfo *s) { memset(s, 0, sizeof *s); s->values[0] = 24.0f; return arm_ready(); }
+
+static int receive(TrajectoryPoint point) {
+    S.sends++;
+    if (S.fault_comm1022 > 0 && S.sends >= S.fault_comm1022) { S.comm_down = 1; S.fault_comm1022 = 0; }
+    int r = arm_ready();
+    if (r != NO_ERROR_KINOVA) return r;
+    if (!S.control) return ERROR_API_NOT_INITIALIZED;
+    advance();
+    if (S.nrecords < MAX_RECORDS) { S.records[S.nrecords] = point; S.record_times[S.nrecords++] = now(); }
+    if (point.Position.Type == ANGULAR_VELOCITY && S.fifo < FIFO_POINTS) {
+        float *v = &point.Position.Actuators.Actuator1;
+        for (int j = 0; j < 7; j++) S.fifo_velocity[S.fifo][j] = v[j];
+        S.fifo++;
+        if (S.fifo > S.max_fifo) S.max_fifo = S.fifo;
+    }
+    if (point.Position.HandMode == POSITION_MODE) {
+        S.finger_target[0] = point.Position.Fingers.Finger1;
+        S.finger_target[1] = point.Position.Fingers.Finger2;
+        S.finger_target[2] = point.Position.Fingers.Finger3;
+    }
+    return NO_ERROR_KINOVA;
+}
+int SendAdvanceTrajectory(TrajectoryPoint point) { return receive(point); }
+int SendBasicTrajectory(TrajectoryPoint point) { return receive(point); }
+
+/* ---- test access ---- */
+int FakeKinova_RecordCount(void) { return S.nrecords; }
+int FakeKinova_Record(int i, TrajectoryPoint *point, double *time) {
+    if (i < 0 || i >= S.nrecords) return 0;
+    *point = S.records[i]; *time = S.record_times[i];
+    return 1;
+}
+const char *FakeKinova_Calls(void) { return S.calls; }
+int FakeKinova_SendCount(void) { return S.sends; }
+int FakeKinova_MaxFifo(void) { return S.max_fifo; }
+void FakeKinova_SetAngles(const double degrees[7]) { memcpy(S.angles, degrees, sizeof S.angles); }
+void FakeKinova_GetAngles(double degrees[7]) { advance(); memcpy(degrees, S.angles, sizeof S.angles); }
+int FakeKinova_SizeOf(const char *name) {
+    const char *names[] = {"AngularInfo", "FingersPosition", "CartesianInfo", "AngularPosition", "UserPosition",
+                           "Limitation", "TrajectoryPoint", "KinovaDevice", "QuickStatus", "SensorsInfo"};
+    const int sizes[] = {sizeof(AngularInfo), sizeof(FingersPosition), sizeof(CartesianInfo), sizeof(AngularPosition),
+                         sizeof(UserPosition), sizeof(Limitation), sizeof(TrajectoryPoint), sizeof(KinovaDevice),
+                         sizeof(QuickStatus), sizeof(SensorsInfo)};
+    for (int i = 0; i < 10; i++) if (strcmp(name, names[i]) == 0) return sizes[i];
+    return -1;
+}
