@@ -4,6 +4,8 @@ depth [m] = 1 / (RAW_SCALE * raw + RAW_OFFSET); raw 2047 (and anything at or bey
 means "no reading". One raw step is RAW_SCALE * depth^2 [m], so depth resolution falls with distance squared:
 about 1.5 mm at 0.7 m and 28 mm at 3 m.
 """
+import functools
+
 import numpy as np
 
 RAW_SCALE = -0.0030711016     # [1/m per raw count]
@@ -29,3 +31,13 @@ def mm_to_disparity(depth_mm: np.ndarray) -> np.ndarray:
         raw = np.rint((np.float32(1000.0) / mm - np.float32(RAW_OFFSET)) / np.float32(RAW_SCALE))
     ok = (mm > 0) & (raw >= 0) & (raw <= _RAW_MAX_VALID)
     return np.where(ok, raw, RAW_INVALID).astype(np.uint16)
+
+
+@functools.lru_cache(maxsize=8)
+def disparity_lut(min_range: float, max_range: float) -> np.ndarray:
+    """Depth [mm] (uint16) of every raw disparity 0..2047, 0 = no reading, also outside [min_range, max_range]
+    [m]: index it with a raw image (``lut[raw]``) to convert a whole frame. Read-only."""
+    mm = disparity_to_mm(np.arange(RAW_INVALID + 1))
+    mm[(mm < min_range * 1000.0) | (mm > max_range * 1000.0)] = 0
+    mm.flags.writeable = False
+    return mm

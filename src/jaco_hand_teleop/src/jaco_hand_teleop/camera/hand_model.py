@@ -58,13 +58,13 @@ def hand_primitives(position, orientation, openness: float) -> List:
         for length, bend in zip(lengths, flex):
             theta += bend
             nxt = joint + length * (np.cos(theta) * in_plane + np.array([0.0, 0.0, np.sin(theta)]))
-            prims.append(Capsule(to_cam(joint), to_cam(nxt), radius, Part.FINGER))
+            prims.append(Capsule(to_cam(joint), to_cam(nxt), radius, Part.FINGER, start_cap=theta == flex[0]))
             joint = nxt
     joint = np.asarray(THUMB_BASE, float)
-    for length, d_open, d_closed in zip(THUMB_LENGTHS, THUMB_DIRS_OPEN, THUMB_DIRS_CLOSED):
+    for i, (length, d_open, d_closed) in enumerate(zip(THUMB_LENGTHS, THUMB_DIRS_OPEN, THUMB_DIRS_CLOSED)):
         direction = _unit(o * _unit(np.array(d_open)) + (1.0 - o) * _unit(np.array(d_closed)))
         nxt = joint + length * direction
-        prims.append(Capsule(to_cam(joint), to_cam(nxt), THUMB_RADIUS, Part.THUMB))
+        prims.append(Capsule(to_cam(joint), to_cam(nxt), THUMB_RADIUS, Part.THUMB, start_cap=i == 0))
         joint = nxt
     return prims
 

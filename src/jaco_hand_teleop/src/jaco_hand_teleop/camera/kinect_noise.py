@@ -1,17 +1,19 @@
-"""A Kinect v1-like depth sensor model: turns exact depth [m] into what the Kinect would report [mm].
+"""A Kinect v1-like depth sensor model: turns exact inverse depth [1/m] into what the Kinect would report [mm].
 
-Effects, in order: the IR projector's shadow (no reading where the projector, BASELINE to the right of the IR
-camera, cannot see the surface: a band left of every foreground edge), no reading nearer than ``min_range`` or
-beyond ``max_range``, Gaussian noise on the disparity and its quantisation to whole 11-bit disparity counts
-(so the depth step grows with distance squared, see disparity.py), and holes at depth discontinuities.
+Effects: the IR projector's shadow (no reading where the projector, BASELINE to the right of the IR camera,
+cannot see the surface: a band left of every foreground edge), Gaussian noise on the disparity and its
+quantisation to whole 11-bit disparity counts (so the depth step grows with distance squared, see disparity.py),
+no reading nearer than ``min_range`` or beyond ``max_range``, and holes at depth discontinuities.
+Inverse depth is the natural input: disparity is affine in it, and 0 stands for "nothing there".
 """
 import functools
 from dataclasses import dataclass
+from typing import Optional
 
 import cv2
 import numpy as np
 
-from jaco_hand_teleop.camera.disparity import RAW_OFFSET, RAW_SCALE, disparity_to_mm
+from jaco_hand_teleop.camera.disparity import RAW_INVALID, RAW_OFFSET, RAW_SCALE, disparity_lut
 
 BASELINE = 0.075   # [m] IR projector to IR camera, along +x
 
@@ -29,42 +31,65 @@ class KinectNoise:
 
 
 @functools.lru_cache(maxsize=4)
-def _noise_bank(size: int) -> np.ndarray:
-    """Three frames' worth of unit Gaussian samples (float32), drawn once; frames take random slices of it."""
+def _gaussian_bank(size: int) -> np.ndarray:
+    """Three frames' worth of unit Gaussian samples (float32), drawn once with a fixed seed; each frame takes a
+    random slice (drawing fresh samples would cost more than the rest of the frame)."""
     return np.random.default_rng(12345).standard_normal(3 * size, dtype=np.float32)
 
 
-def projector_shadow(inverse_depth: np.ndarray, fx: float) -> np.ndarray:
-    """Mask of pixels the projector cannot light, from ``inverse_depth`` [1/m] (0 = nothing): a farther surface
-    hidden behind a nearer one as seen from BASELINE to the right (scanning each row from the right, the
-    projector column of a lit pixel never exceeds that of any pixel right of it)."""
-    width = inverse_depth.shape[1]
-    proj_u = np.arange(width, dtype=np.float32) - np.float32(fx * BASELINE) * inverse_depth  # projector column
-    rev = np.ascontiguousarray(proj_u[:, ::-1])
-    running_min = np.minimum.accumulate(rev, axis=1)[:, ::-1]
+@functools.lru_cache(maxsize=4)
+def _hole_bank(size: int, probability: float) -> np.ndarray:
+    """Three frames' worth of independent booleans, True with ``probability`` (drawn once, sliced per frame)."""
+    return np.random.default_rng(54321).random(3 * size, dtype=np.float32) < probability
+
+
+def _random_slice(bank: np.ndarray, shape, rng: np.random.Generator) -> np.ndarray:
+    size = shape[0] * shape[1]
+    start = int(rng.integers(0, bank.size - size))
+    return bank[start:start + size].reshape(shape)
+
+
+def projector_columns(inverse_depth: np.ndarray, fx: float, first_column: int = 0) -> np.ndarray:
+    """Column [px] at which the projector sees each pixel's surface (``first_column`` = column of [:, 0])."""
+    cols = np.arange(first_column, first_column + inverse_depth.shape[1], dtype=np.float32)
+    return cols - np.float32(fx * BASELINE) * inverse_depth
+
+
+def min_from_right(proj_u: np.ndarray, right: Optional[np.ndarray] = None) -> np.ndarray:
+    """Running minimum of each row from the right end (inclusive); ``right`` (one value per row) continues a
+    row that goes on beyond the last column."""
+    rev = proj_u[:, ::-1]
+    if right is not None:
+        rev = np.concatenate([right[:, None], rev], axis=1)
+    out = np.minimum.accumulate(rev, axis=1)[:, ::-1]
+    return out[:, :-1] if right is not None else out
+
+
+def shadowed(proj_u: np.ndarray, running_min: np.ndarray) -> np.ndarray:
+    """Pixels hidden from the projector: some pixel to their right maps to a smaller projector column."""
     return proj_u > running_min + np.float32(0.5)
 
 
-def apply_kinect_noise(depth_m: np.ndarray, fx: float, rng: np.random.Generator,
-                       model: KinectNoise = KinectNoise()) -> np.ndarray:
-    """Depth [mm] (uint16, 0 = no reading) a Kinect would report for exact depth ``depth_m`` [m] (float32,
-    inf or NaN = nothing); ``fx`` [px] is the focal length, ``rng`` draws the noise."""
-    with np.errstate(divide="ignore", invalid="ignore"):
-        inv = np.float32(1.0) / depth_m.astype(np.float32, copy=False)
-    inv[~np.isfinite(inv)] = 0.0
-    no_reading = (inv > np.float32(1.0 / model.min_range)) | (inv < np.float32(1.0 / model.max_range))
+def apply_kinect_noise(inverse_depth: np.ndarray, fx: float, rng: np.random.Generator,
+                       model: KinectNoise = KinectNoise(), shadow: Optional[np.ndarray] = None) -> np.ndarray:
+    """Depth [mm] (uint16, 0 = no reading) a Kinect would report for exact ``inverse_depth`` [1/m] (float32,
+    0 = nothing); ``fx`` [px] is the focal length, ``rng`` draws the noise. ``shadow`` is the projector shadow
+    mask when the caller already knows it (else computed here, if the model has a projector shadow)."""
+    inv = inverse_depth.astype(np.float32, copy=False)
+    # raw = (inv - RAW_OFFSET) / RAW_SCALE + noise, rounded and saturated to uint16 in one OpenCV pass;
+    # nothing there (inv = 0) lands beyond the last valid count and so reads 0 mm
+    raw = cv2.addWeighted(inv, 1.0 / RAW_SCALE, _random_slice(_gaussian_bank(inv.size), inv.shape, rng),
+                          model.disparity_sigma, -RAW_OFFSET / RAW_SCALE, dtype=cv2.CV_16U)
+    np.minimum(raw, RAW_INVALID, out=raw)
     if model.projector_shadow:
-        no_reading |= projector_shadow(inv, fx)
-    bank = _noise_bank(inv.size)
-    start = int(rng.integers(0, bank.size - inv.size))
-    noise = bank[start:start + inv.size].reshape(inv.shape)
-    raw = (inv - np.float32(RAW_OFFSET)) * np.float32(1.0 / RAW_SCALE) + np.float32(model.disparity_sigma) * noise
-    raw[no_reading] = 2047
-    depth_mm = disparity_to_mm(np.clip(np.rint(raw), 0, 2047).astype(np.uint16))
+        if shadow is None:
+            proj_u = projector_columns(inv, fx)
+            shadow = shadowed(proj_u, min_from_right(proj_u))
+        np.putmask(raw, shadow, RAW_INVALID)
+    depth_mm = np.take(disparity_lut(model.min_range, model.max_range), raw)
     if model.edge_hole_probability > 0:
         kernel = np.ones((3, 3), np.uint8)
-        edges = (cv2.dilate(inv, kernel) - cv2.erode(inv, kernel)) > np.float32(model.edge_jump)
-        rows, cols = np.nonzero(edges)
-        drop = rng.random(rows.size) < model.edge_hole_probability
-        depth_mm[rows[drop], cols[drop]] = 0
+        edges = cv2.subtract(cv2.dilate(inv, kernel), cv2.erode(inv, kernel)) > np.float32(model.edge_jump)
+        edges &= _random_slice(_hole_bank(inv.size, model.edge_hole_probability), inv.shape, rng)
+        np.putmask(depth_mm, edges, 0)
     return depth_mm

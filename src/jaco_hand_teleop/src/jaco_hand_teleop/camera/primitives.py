@@ -29,12 +29,14 @@ HAND_PARTS = (Part.PALM, Part.FINGER, Part.THUMB)
 
 @dataclass(frozen=True)
 class Capsule:
-    """Segment p0 -> p1 [m] swept by a sphere of ``radius`` [m]."""
+    """Segment p0 -> p1 [m] swept by a sphere of ``radius`` [m]. ``start_cap`` False leaves out the sphere at
+    p0 when the previous capsule of a chain already ends in the same sphere (same solid, less work)."""
 
     p0: np.ndarray
     p1: np.ndarray
     radius: float
     part: Part
+    start_cap: bool = True
 
 
 @dataclass(frozen=True)
@@ -59,8 +61,7 @@ class AxisBox:
 def bounding_box(prim) -> Tuple[np.ndarray, np.ndarray]:
     """Axis-aligned (low, high) corners [m] enclosing the primitive."""
     if isinstance(prim, Capsule):
-        ends = np.stack([prim.p0, prim.p1])
-        return ends.min(0) - prim.radius, ends.max(0) + prim.radius
+        return np.minimum(prim.p0, prim.p1) - prim.radius, np.maximum(prim.p0, prim.p1) + prim.radius
     if isinstance(prim, Ellipsoid):
         half = np.abs(prim.rotation) @ prim.semi_axes
         return prim.centre - half, prim.centre + half

@@ -1,7 +1,9 @@
 """Render a Scene to a Kinect-like depth image [mm], an RGB image registered to it, and the hand's ground truth.
 
-The room (walls, floor, furniture) is cast once per camera and room and cached; the body and hand primitives
-are cast over their projected bounding boxes only, which keeps a 640x480 frame at a few milliseconds.
+The room (walls, floor, furniture) is cast, shaded and shadowed once per camera and room and cached; the body
+and hand primitives are cast over their projected bounding boxes only, and shading and projector shadows are
+recomputed only in the image region the body covers. A z-buffer of inverse depth [1/m] (0 = nothing) is used
+throughout: it is what the Kinect's disparity measures.
 """
 import functools
 from dataclasses import dataclass
@@ -12,9 +14,10 @@ import numpy as np
 
 from jaco_hand_teleop.camera.hand_scene import Scene, body_primitives
 from jaco_hand_teleop.camera.intrinsics import KINECT_V1_DEPTH, CameraIntrinsics
-from jaco_hand_teleop.camera.kinect_noise import KinectNoise, apply_kinect_noise
+from jaco_hand_teleop.camera.kinect_noise import (BASELINE, KinectNoise, apply_kinect_noise, min_from_right,
+                                                  projector_columns, shadowed)
 from jaco_hand_teleop.camera.primitives import AxisBox, Part
-from jaco_hand_teleop.camera.ray_casting import RayGrid, cast
+from jaco_hand_teleop.camera.ray_casting import RayGrid, draw
 from jaco_hand_teleop.hand_observation import HandObservation
 
 # Albedo of each Part (RGB, 0..255), indexed by Part value.
@@ -31,7 +34,6 @@ PART_COLOURS = np.array([
     (205, 205, 192),    # WALL
     (150, 118, 84),     # FLOOR
 ], dtype=np.uint8)
-
 _ALBEDO_LUT = np.zeros((1, 256, 3), np.uint8)
 _ALBEDO_LUT[0, :len(PART_COLOURS)] = PART_COLOURS
 
@@ -41,14 +43,29 @@ class RenderedFrame:
     """One synthetic camera frame.
 
     ``depth_mm`` uint16 HxW [mm], 0 = no reading; ``rgb`` uint8 HxWx3 registered to the depth image (None when
-    not asked for); ``truth`` the hand's ground truth (stamp 0); ``depth_m`` float32 HxW exact depth [m]
-    (inf = nothing); ``labels`` uint8 HxW, the Part each pixel shows."""
+    not asked for); ``truth`` the hand's ground truth (stamp 0); ``inverse_depth`` float32 HxW exact 1/depth
+    [1/m] (0 = nothing); ``labels`` uint8 HxW, the Part each pixel shows."""
 
     depth_mm: np.ndarray
     rgb: Optional[np.ndarray]
     truth: HandObservation
-    depth_m: np.ndarray
+    inverse_depth: np.ndarray
     labels: np.ndarray
+
+    @property
+    def depth_m(self) -> np.ndarray:
+        """Exact depth [m] (float32 HxW, inf = nothing)."""
+        with np.errstate(divide="ignore"):
+            return np.float32(1.0) / self.inverse_depth
+
+
+@dataclass(frozen=True)
+class _RoomLayer:
+    inverse_depth: np.ndarray
+    labels: np.ndarray
+    rgb: np.ndarray
+    proj_min: np.ndarray    # running minimum of the projector column from the right [px]
+    shadow: np.ndarray
 
 
 @functools.lru_cache(maxsize=4)
@@ -56,50 +73,54 @@ def _ray_grid(intrinsics: CameraIntrinsics) -> RayGrid:
     return RayGrid(intrinsics)
 
 
-@functools.lru_cache(maxsize=8)
-def _room(intrinsics: CameraIntrinsics, room: bool, wall: float, floor: float, side: float,
-          boxes: Tuple[AxisBox, ...]) -> Tuple[np.ndarray, np.ndarray]:
-    """Exact depth [m] and labels of the empty room (read-only arrays; callers copy)."""
-    grid = _ray_grid(intrinsics)
-    depth = np.full(grid.x.shape, np.inf, np.float32)
-    labels = np.zeros(grid.x.shape, np.uint8)
-    if room:
-        with np.errstate(divide="ignore"):
-            floor_z = np.where(grid.y > 0, np.float32(floor) / grid.y, np.inf)
-            side_z = np.where(grid.x != 0, np.float32(side) / np.abs(grid.x), np.inf)
-        depth[:] = wall
-        labels[:] = Part.WALL
-        for z, part in ((side_z, Part.WALL), (floor_z, Part.FLOOR)):
-            nearer = z < depth
-            depth[nearer] = z[nearer]
-            labels[nearer] = part
-    for box in boxes:
-        win = grid.window(box)
-        if win is not None:
-            _draw(depth, labels, cast(grid, box, win), win, box.part)
-    depth.flags.writeable = False
-    labels.flags.writeable = False
-    return depth, labels
-
-
-def _draw(depth: np.ndarray, labels: np.ndarray, z: np.ndarray, win, part: Part) -> None:
-    """z-buffer ``z`` [m] of one primitive into ``depth``/``labels`` over ``win``."""
-    d = depth[win]
-    nearer = (z < d) & (z > 0.01)
-    d[nearer] = z[nearer]
-    labels[win][nearer] = part
-
-
-def _shade(depth: np.ndarray, labels: np.ndarray, fx: float) -> np.ndarray:
-    """RGB image: albedo of each part times a headlight Lambert term from the depth image's slope."""
-    z = np.where(np.isfinite(depth), depth, np.float32(10.0))
+def _shade(inv: np.ndarray, labels: np.ndarray, fx: float) -> np.ndarray:
+    """RGB: albedo of each part times a headlight Lambert term from the depth slope (3x3 Sobel)."""
+    with np.errstate(divide="ignore"):
+        z = np.where(inv > 0, np.float32(1.0) / inv, np.float32(10.0))
     scale = np.float32(fx / 8.0)
-    gx = cv2.Sobel(z, cv2.CV_32F, 1, 0, ksize=3) * scale / z
-    gy = cv2.Sobel(z, cv2.CV_32F, 0, 1, ksize=3) * scale / z
-    light = (np.float32(0.35 * 255) + np.float32(0.65 * 255) / np.sqrt(np.float32(1.0) + gx * gx + gy * gy))
-    light8 = light.astype(np.uint8)
+    gx = cv2.Sobel(z, cv2.CV_32F, 1, 0, ksize=3) * scale * inv
+    gy = cv2.Sobel(z, cv2.CV_32F, 0, 1, ksize=3) * scale * inv
+    light8 = (np.float32(0.35 * 255) + np.float32(0.65 * 255) / np.sqrt(1.0 + gx * gx + gy * gy)).astype(np.uint8)
     albedo = cv2.LUT(cv2.merge([labels, labels, labels]), _ALBEDO_LUT)
     return cv2.multiply(albedo, cv2.merge([light8, light8, light8]), scale=1.0 / 255.0)
+
+
+@functools.lru_cache(maxsize=8)
+def _room(intrinsics: CameraIntrinsics, room: bool, wall: float, floor: float, side: float,
+          boxes: Tuple[AxisBox, ...]) -> _RoomLayer:
+    """The empty room, fully rendered (read-only arrays; callers copy)."""
+    grid = _ray_grid(intrinsics)
+    inv = np.zeros(grid.x.shape, np.float32)
+    labels = np.zeros(grid.x.shape, np.uint8)
+    if room:
+        inv[:] = 1.0 / wall
+        labels[:] = Part.WALL
+        for inv_plane, part in ((np.abs(grid.x) / np.float32(side), Part.WALL),
+                                (np.maximum(grid.y, 0) / np.float32(floor), Part.FLOOR)):
+            nearer = inv_plane > inv
+            inv[nearer] = inv_plane[nearer]
+            labels[nearer] = part
+    for box in boxes:
+        draw(grid, box, inv, labels)
+    proj_u = projector_columns(inv, intrinsics.fx)
+    proj_min = min_from_right(proj_u)
+    layer = _RoomLayer(inv, labels, _shade(inv, labels, intrinsics.fx), proj_min, shadowed(proj_u, proj_min))
+    for array in (layer.inverse_depth, layer.labels, layer.rgb, layer.proj_min, layer.shadow):
+        array.flags.writeable = False
+    return layer
+
+
+def _body_shadow(room: _RoomLayer, inv: np.ndarray, fx: float, rows: slice, cols: slice) -> np.ndarray:
+    """Projector shadow of the whole frame, recomputed only where the body in ``rows`` x ``cols`` changes it:
+    its own pixels and a band to its left as wide as the largest disparity it adds."""
+    shadow = room.shadow.copy()
+    width = inv.shape[1]
+    reach = int(np.ceil(fx * BASELINE * float(inv[rows, cols].max()))) + 1
+    left = max(0, cols.start - reach)
+    proj_u = projector_columns(inv[rows, left:cols.stop], fx, left)
+    right = room.proj_min[rows, cols.stop] if cols.stop < width else None
+    shadow[rows, left:cols.stop] = shadowed(proj_u, min_from_right(proj_u, right))
+    return shadow
 
 
 def _truth(scene: Scene, intrinsics: CameraIntrinsics, noise: KinectNoise) -> HandObservation:
@@ -125,19 +146,32 @@ def render_scene(scene: Scene, intrinsics: CameraIntrinsics = KINECT_V1_DEPTH,
     ``rng`` (default: a fresh unseeded generator); without it depth_mm is the exact depth rounded to mm, still
     limited to the sensor's range."""
     grid = _ray_grid(intrinsics)
-    room_depth, room_labels = _room(intrinsics, scene.room, scene.wall_distance, scene.floor_height,
-                                    scene.side_wall_x, scene.furniture_boxes if scene.furniture else ())
-    depth, labels = room_depth.copy(), room_labels.copy()
+    room = _room(intrinsics, scene.room, scene.wall_distance, scene.floor_height, scene.side_wall_x,
+                 scene.furniture_boxes if scene.furniture else ())
+    inv, labels = room.inverse_depth.copy(), room.labels.copy()
+    r0, r1, c0, c1 = intrinsics.height, 0, intrinsics.width, 0   # the region the body covers
     for prim in body_primitives(scene):
-        win = grid.window(prim)
+        win = draw(grid, prim, inv, labels)
         if win is not None:
-            _draw(depth, labels, cast(grid, prim, win), win, prim.part)
+            r0, r1 = min(r0, win[0].start), max(r1, win[0].stop)
+            c0, c1 = min(c0, win[1].start), max(c1, win[1].stop)
+    body = (slice(r0, r1), slice(c0, c1)) if r0 < r1 else None
     if noise:
-        depth_mm = apply_kinect_noise(depth, intrinsics.fx, rng if rng is not None else np.random.default_rng(),
-                                      noise_model)
+        shadow = None
+        if noise_model.projector_shadow:
+            shadow = room.shadow if body is None else _body_shadow(room, inv, intrinsics.fx, *body)
+        depth_mm = apply_kinect_noise(inv, intrinsics.fx, rng if rng is not None else np.random.default_rng(),
+                                      noise_model, shadow)
     else:
-        in_range = (depth >= noise_model.min_range) & (depth <= noise_model.max_range)
-        depth_mm = np.where(in_range, np.rint(depth * 1000.0), 0).astype(np.uint16)
-    rgb = _shade(depth, labels, intrinsics.fx) if with_rgb else None
+        in_range = (inv >= 1.0 / noise_model.max_range) & (inv <= 1.0 / noise_model.min_range)
+        with np.errstate(divide="ignore"):
+            depth_mm = np.where(in_range, np.rint(1000.0 / inv), 0).astype(np.uint16)
+    rgb = None
+    if with_rgb:
+        rgb = room.rgb.copy()
+        if body is not None:   # shade the body region plus a 1 px margin (the Sobel kernel's reach)
+            rows = slice(max(0, r0 - 1), min(intrinsics.height, r1 + 1))
+            cols = slice(max(0, c0 - 1), min(intrinsics.width, c1 + 1))
+            rgb[rows, cols] = _shade(inv[rows, cols], labels[rows, cols], intrinsics.fx)
     return RenderedFrame(depth_mm=depth_mm, rgb=rgb, truth=_truth(scene, intrinsics, noise_model),
-                         depth_m=depth, labels=labels)
+                         inverse_depth=inv, labels=labels)
