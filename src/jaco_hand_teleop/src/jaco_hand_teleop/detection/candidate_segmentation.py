@@ -1,0 +1,161 @@
+"""Hand candidates on the coarse depth image: objects separated at depth discontinuities, oversized ones (a hand
+joined to the body through the arm) cut to depth bands behind their nearest point, kept when their area and
+inscribed (palm) radius fit a hand."""
+from dataclasses import dataclass
+from typing import List, Optional, Tuple
+
+import cv2
+import numpy as np
+
+from jaco_hand_teleop.detection.depth_image import DepthImage
+from jaco_hand_teleop.detection.detector_config import DetectorConfig
+from jaco_hand_teleop.detection.outline_distance import outline_distance
+
+MIN_PIXELS = 4           # [coarse px] smaller components are noise
+NEAR_PERCENTILE = 0.03   # share of a component's pixels allowed in front of its "nearest" depth
+BAND_SHRINK = (1.0, 0.5, 0.25)  # depth bands tried, as fractions of hand_depth_band
+BORDER_PAD = 16          # [coarse px] how far a silhouette cut by the image border is taken to go on
+
+
+@dataclass(frozen=True)
+class HandCandidate:
+    """One object that may be the hand, in coarse-image coordinates."""
+
+    box: Tuple[int, int, int, int]  # (row0, col0, row1, col1) [coarse px], end exclusive
+    mask: np.ndarray                # bool, the object inside ``box``
+    near: float                     # [m] depth of its nearest part (robust)
+    far: float                      # [m] depth of its farthest part
+    area: float                     # [m^2] visible area
+    palm_radius: float              # [m] inscribed radius of the palm (coarse estimate)
+    radius_px: float                # [coarse px] the same radius in pixels
+    centre: Tuple[int, int]         # (row, col) [coarse px] of the palm's inscribed disc
+
+
+def split_at_depth_jumps(depth: np.ndarray, jump_base: float, jump_per_m2: float) -> np.ndarray:
+    """Pixels with a reading that are not on the far side of a depth jump (bool mask).
+
+    A jump between 4-neighbours exceeds ``jump_base`` + ``jump_per_m2`` * z^2 [m]; only the farther pixel is
+    removed, so the nearer object (the hand) keeps its outline and 4-connected components stop at the jump."""
+    valid = depth > 0
+    keep = valid.copy()
+    for axis in (0, 1):
+        a = depth[:-1, :] if axis == 0 else depth[:, :-1]
+        b = depth[1:, :] if axis == 0 else depth[:, 1:]
+        both = (a > 0) & (b > 0)
+        near = np.minimum(a, b)
+        step = b - a
+        jump = both & (np.abs(step) > jump_base + jump_per_m2 * near * near)
+        if axis == 0:
+            keep[1:, :] &= ~(jump & (step > 0))
+            keep[:-1, :] &= ~(jump & (step < 0))
+        else:
+            keep[:, 1:] &= ~(jump & (step > 0))
+            keep[:, :-1] &= ~(jump & (step < 0))
+    return keep
+
+
+def palm_peak(dist: np.ndarray, metres_per_px: float, cfg: DetectorConfig) -> Tuple[int, int]:
+    """(row, col) of the palm's inscribed-disc centre in the outline distance ``dist`` [px] of a hand + arm.
+
+    With ``cfg.arm_prior`` "below" (the hand is raised: the arm leaves it downwards in the image) it is the
+    widest point within ``cfg.palm_search_radius`` of the topmost part thicker than ``cfg.thick_radius``
+    (fingers are thinner, so that is the top of the palm or fist, never the arm); with "none", the widest point of the whole object, which the thicker upper arm can win."""
+    if cfg.arm_prior == "below":
+        thick_rows = np.nonzero((dist * metres_per_px >= cfg.thick_radius).any(axis=1))[0]
+        if thick_rows.size:
+            top = int(thick_rows[0])
+            top_col = int(np.argmax(dist[top]))
+            reach = cfg.palm_search_radius / metres_per_px
+            rows, cols = np.ogrid[:dist.shape[0], :dist.shape[1]]
+            near_top = (rows - top) ** 2 + (cols - top_col) ** 2 <= reach * reach
+            flat = int(np.argmax(np.where(near_top, dist, 0)))
+            return divmod(flat, dist.shape[1])
+    flat = int(np.argmax(dist))
+    return divmod(flat, dist.shape[1])
+
+
+class _Evaluator:
+    """Measures components of one coarse depth window against the hand's size limits."""
+
+    def __init__(self, depth: np.ndarray, offset: Tuple[int, int], shape: Tuple[int, int], step: int,
+                 fx: float, fy: float, cfg: DetectorConfig):
+        self.depth, self.offset, self.shape, self.cfg = depth, offset, shape, cfg
+        self.area_scale = step * step / (fx * fy)   # [m^2 per coarse px per m^2 of depth]
+        self.length_scale = step / np.sqrt(fx * fy)  # [m per coarse px per m of depth]
+
+    def components(self, mask: np.ndarray, box: Tuple[int, int, int, int]) -> List[Tuple[tuple, np.ndarray]]:
+        """The 4-connected components of ``mask`` (inside ``box`` of the window) as (box, sub-mask)."""
+        count, labels, stats, _ = cv2.connectedComponentsWithStats(mask.view(np.uint8), connectivity=4)
+        found = []
+        for label in np.nonzero(stats[1:, cv2.CC_STAT_AREA] >= MIN_PIXELS)[0] + 1:
+            x, y, w, h = (int(v) for v in stats[label, :4])
+            sub = labels[y:y + h, x:x + w] == label
+            found.append(((box[0] + y, box[1] + x, box[0] + y + h, box[1] + x + w), sub))
+        return found
+
+    def free_outline(self, box: Tuple[int, int, int, int], sub: np.ndarray) -> float:
+        """[0..1] share of the pixels just outside the object that are holes or behind it by a depth jump (an
+        object in front of the scene, not a piece cut out of a surface)."""
+        r0, c0 = max(box[0] - 1, 0), max(box[1] - 1, 0)
+        r1, c1 = min(box[2] + 1, self.depth.shape[0]), min(box[3] + 1, self.depth.shape[1])
+        depth = self.depth[r0:r1, c0:c1]
+        inside = np.zeros(depth.shape, np.float32)
+        inside[box[0] - r0:box[0] - r0 + sub.shape[0], box[1] - c0:box[1] - c0 + sub.shape[1]] = sub
+        neighbour = cv2.dilate(np.where(inside > 0, depth, 0).astype(np.float32), np.ones((3, 3), np.uint8))
+        ring = (inside == 0) & (neighbour > 0)
+        if not ring.any():
+            return 1.0
+        outside, near = depth[ring], neighbour[ring]
+        free = (outside == 0) | (outside > near + self.cfg.jump_base + self.cfg.jump_per_m2 * near * near)
+        return float(np.count_nonzero(free)) / outside.size
+
+    def candidates(self, box: Tuple[int, int, int, int], sub: np.ndarray, split: bool) -> List[HandCandidate]:
+        """Candidates from one component; an oversized one is cut to depth bands when ``split``."""
+        depth = self.depth[box[0]:box[2], box[1]:box[3]]
+        z = depth[sub]
+        area = float(np.dot(z, z)) * self.area_scale
+        if area < self.cfg.min_hand_area:
+            return []
+        k = int(NEAR_PERCENTILE * (z.size - 1))
+        near = float(np.partition(z, k)[k])
+        if area > self.cfg.max_hand_area:
+            if not split:
+                return []
+            for fraction in BAND_SHRINK:
+                band = sub & (depth <= near + fraction * self.cfg.hand_depth_band)
+                found = [c for part_box, part in self.components(band, box)
+                         for c in self.candidates(part_box, part, split=False)]
+                if found:
+                    return found
+            return []
+        wr0, wc0 = self.offset
+        touches = (box[0] + wr0 == 0, box[1] + wc0 == 0, box[2] + wr0 == self.shape[0],
+                   box[3] + wc0 == self.shape[1])
+        if self.free_outline(box, sub) < self.cfg.min_free_outline:
+            return []
+        dist = outline_distance(sub, touches, BORDER_PAD)
+        z_centre = float(np.median(z))
+        row, col = palm_peak(dist, self.length_scale * z_centre, self.cfg)
+        radius = float(dist[row, col]) * self.length_scale * z_centre
+        if not self.cfg.min_palm_radius <= radius <= self.cfg.max_palm_radius:
+            return []
+        full_box = (box[0] + wr0, box[1] + wc0, box[2] + wr0, box[3] + wc0)
+        return [HandCandidate(box=full_box, mask=sub, near=near, far=float(z.max()), area=area,
+                              palm_radius=radius, radius_px=float(dist[row, col]), centre=(full_box[0] + int(row), full_box[1] + int(col)))]
+
+
+def find_candidates(image: DepthImage, fx: float, fy: float, cfg: DetectorConfig,
+                    window: Optional[Tuple[int, int, int, int]] = None,
+                    depth_range: Optional[Tuple[float, float]] = None) -> List[HandCandidate]:
+    """Hand candidates, nearest first, in the coarse ``window`` (row0, col0, row1, col1) [coarse px; default the
+    whole image] restricted to ``depth_range`` (near, far) [m]; ``fx``, ``fy`` are the focal lengths [px]."""
+    shape = image.coarse.shape
+    r0, c0, r1, c1 = window if window is not None else (0, 0, shape[0], shape[1])
+    depth = image.coarse[r0:r1, c0:c1]
+    if depth_range is not None:
+        depth = np.where((depth >= depth_range[0]) & (depth <= depth_range[1]), depth, np.float32(0))
+    keep = split_at_depth_jumps(depth, cfg.jump_base, cfg.jump_per_m2)
+    evaluator = _Evaluator(depth, (r0, c0), shape, image.step, fx, fy, cfg)
+    whole = (0, 0, depth.shape[0], depth.shape[1])
+    found = [c for box, sub in evaluator.components(keep, whole) for c in evaluator.candidates(box, sub, True)]
+    return sorted(found, key=lambda c: c.near)

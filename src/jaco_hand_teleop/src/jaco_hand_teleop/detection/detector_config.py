@@ -1,0 +1,72 @@
+"""Parameters of the hand detector (declared once; the YAML is config/detector.yaml)."""
+from dataclasses import dataclass
+
+from jaco_hand_teleop.config_loading import param
+
+
+@dataclass(frozen=True)
+class DetectorConfig:
+    """Every tunable of :class:`~jaco_hand_teleop.detection.hand_detector.HandDetector`.
+
+    The palm offsets and shifts are calibrated on synthetic_camera scenes (see config/detector.yaml)."""
+
+    min_range: float = param(0.4, unit="m", low=0.0, doc="readings nearer than this are treated as holes")
+    max_range: float = param(4.0, unit="m", low=0.1, doc="readings farther than this are treated as holes")
+    coarse_step: int = param(4, unit="px", low=1, high=8, doc="sub-sampling of the coarse search image")
+    jump_base: float = param(0.02, unit="m", low=0.001, high=0.5,
+                             doc="depth step between neighbouring coarse pixels that separates two objects")
+    jump_per_m2: float = param(0.01, unit="1/m", low=0.0, high=0.5,
+                               doc="growth of that step with depth squared (the Kinect's quantisation)")
+    min_hand_area: float = param(0.003, unit="m^2", low=0.0, doc="smallest visible hand (+forearm) area")
+    max_hand_area: float = param(0.06, unit="m^2", low=0.001,
+                                 doc="larger components are cut to a depth band from their nearest point")
+    hand_depth_band: float = param(0.2, unit="m", low=0.02, high=1.0,
+                                   doc="depth band kept behind the nearest point of an oversized component")
+    min_free_outline: float = param(0.5, low=0.0, high=1.0,
+                                    doc="share of a hand's outline that must border holes or farther objects")
+    min_palm_radius: float = param(0.02, unit="m", low=0.0, doc="smallest inscribed palm radius of a hand")
+    max_palm_radius: float = param(0.065, unit="m", low=0.01, doc="largest inscribed palm radius of a hand")
+    arm_prior: str = param("below", choices=("below", "none"),
+                           doc="below: the arm leaves the raised hand downwards in the image; none: no prior")
+    thick_radius: float = param(0.02, unit="m", low=0.005, high=0.1,
+                                doc="parts with a larger inscribed radius are palm or arm, never a finger")
+    palm_search_radius: float = param(0.09, unit="m", low=0.01, high=0.5,
+                                      doc="the palm centre is looked for this far from the palm's top")
+    finger_width_ratio: float = param(0.5, low=0.05, high=0.95,
+                                      doc="parts thinner than this fraction of the palm radius are fingers")
+    forearm_distance_ratio: float = param(1.7, low=1.0, high=5.0,
+                                          doc="thick parts farther than this many palm radii are forearm")
+    hand_reach_ratio: float = param(3.6, low=1.5, high=8.0,
+                                    doc="fingers are looked for within this many palm radii of the centre")
+    open_reach: float = param(0.115, unit="m", low=0.0, high=0.5,
+                              doc="hand reaching farther than this beyond the palm centre is open")
+    open_reach_scale: float = param(0.01, unit="m", low=0.0001, high=0.2,
+                                    doc="reach distance from the threshold that gives 73 % confidence")
+    palm_offset_open: float = param(0.0155, unit="m", low=-0.1, high=0.1,
+                                    doc="palm centre behind the visible surface along the normal, open hand")
+    palm_offset_closed: float = param(0.011, unit="m", low=-0.1, high=0.1,
+                                      doc="palm centre behind the visible surface along the normal, fist")
+    palm_shift_open: float = param(0.005, unit="m", low=-0.1, high=0.1,
+                                   doc="palm centre beyond the inscribed disc's centre towards the fingers, open")
+    palm_shift_closed: float = param(0.024, unit="m", low=-0.1, high=0.1,
+                                     doc="palm centre beyond the inscribed disc's centre towards the fingers, fist")
+    plane_rms_scale: float = param(0.006, unit="m", low=0.0001, high=0.1,
+                                   doc="palm plane fit residual at which orientation confidence halves")
+    track_window: float = param(0.25, unit="m", low=0.02, high=2.0,
+                                doc="half-width of the search window around the predicted hand")
+    track_depth_window: float = param(0.2, unit="m", low=0.02, high=2.0,
+                                      doc="depth half-range searched around the predicted hand")
+    track_max_jump: float = param(0.2, unit="m", low=0.01, high=2.0,
+                                  doc="a hand farther than this from the prediction starts a new track")
+    track_timeout: float = param(0.5, unit="s", low=0.0, high=10.0,
+                                 doc="after this long without a hand the track is dropped (full search)")
+
+    def __post_init__(self):
+        if self.max_range <= self.min_range:
+            raise ValueError(f"max_range ({self.max_range} m) must exceed min_range ({self.min_range} m)")
+        if self.max_palm_radius <= self.min_palm_radius:
+            raise ValueError(f"max_palm_radius ({self.max_palm_radius} m) must exceed min_palm_radius "
+                             f"({self.min_palm_radius} m)")
+        if self.max_hand_area <= self.min_hand_area:
+            raise ValueError(f"max_hand_area ({self.max_hand_area} m^2) must exceed min_hand_area "
+                             f"({self.min_hand_area} m^2)")

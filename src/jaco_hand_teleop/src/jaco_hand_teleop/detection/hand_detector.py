@@ -1,0 +1,136 @@
+"""The hand detector: one depth image in, one :class:`HandObservation` out, searching around the tracked hand
+first and over the whole image when that fails."""
+from dataclasses import dataclass
+from typing import List, Optional, Tuple
+
+import numpy as np
+
+from jaco_hand_teleop.camera.intrinsics import CameraIntrinsics
+from jaco_hand_teleop.detection.candidate_segmentation import HandCandidate, find_candidates
+from jaco_hand_teleop.detection.depth_image import InvalidDepthImage, prepare_depth
+from jaco_hand_teleop.detection.detector_config import DetectorConfig
+from jaco_hand_teleop.detection.hand_parts import HandParts, extract_hand_parts
+from jaco_hand_teleop.detection.hand_tracker import HandTracker, TrackPrediction
+from jaco_hand_teleop.detection.openness_classifier import OpennessEstimate, classify_openness
+from jaco_hand_teleop.detection.palm_pose import PalmPose, estimate_palm_pose
+from jaco_hand_teleop.hand_observation import HandObservation
+
+MIN_VALID_FRACTION = 0.01  # a frame with fewer readings than this is reported as "no depth"
+MAX_REFINED = 3            # candidates refined at full resolution per search, nearest first
+STATUSES = ("hand", "no hand", "no depth", "invalid image")
+
+
+@dataclass(frozen=True)
+class Detection:
+    """Everything one frame gave: the observation plus why, and the parts for a debug image."""
+
+    observation: HandObservation
+    status: str                        # one of STATUSES
+    message: str = ""                  # why the frame was unusable ("invalid image", "no depth")
+    tracked: bool = False              # found in the tracking window (no full search)
+    candidates: int = 0                # candidates considered
+    parts: Optional[HandParts] = None
+    pose: Optional[PalmPose] = None
+    openness: Optional[OpennessEstimate] = None
+
+
+def _hand_confidence(palm_radius: float, cfg: DetectorConfig) -> float:
+    """[0..1]: 1 in the middle half of the allowed palm radius range, falling to 0.3 at its ends."""
+    low, high = cfg.min_palm_radius, cfg.max_palm_radius
+    quarter = (high - low) / 4.0
+    inside = min(palm_radius - low, high - palm_radius)
+    return float(np.clip(0.3 + 0.7 * inside / quarter, 0.0, 1.0))
+
+
+def palm_centre(pose: PalmPose, is_open: bool, cfg: DetectorConfig) -> np.ndarray:
+    """Palm centre [m]: the surface point moved into the hand along the normal and along the finger axis by the
+    calibrated offsets of an open hand or a fist."""
+    depth = cfg.palm_offset_open if is_open else cfg.palm_offset_closed
+    shift = cfg.palm_shift_open if is_open else cfg.palm_shift_closed
+    return pose.surface_point - depth * pose.normal + shift * pose.finger_axis
+
+
+class HandDetector:
+    """Detects the palm in depth images of the camera ``intrinsics``."""
+
+    def __init__(self, intrinsics: CameraIntrinsics, cfg: DetectorConfig):
+        self.intrinsics, self.cfg = intrinsics, cfg
+        self.tracker = HandTracker(cfg)
+
+    def detect(self, depth: np.ndarray, stamp: float) -> Detection:
+        """Detect the hand in ``depth`` (uint16 [mm] or float [m], 0/NaN = no reading) taken at ``stamp`` [s].
+
+        Never raises on bad input: an unusable image gives an absent observation with status and message."""
+        cfg, cam = self.cfg, self.intrinsics
+        try:
+            image = prepare_depth(depth, cam.width, cam.height, cfg.coarse_step, cfg.min_range, cfg.max_range)
+        except InvalidDepthImage as exc:
+            return Detection(HandObservation.absent(stamp), "invalid image", message=str(exc))
+        if image.valid_fraction < MIN_VALID_FRACTION:
+            return Detection(HandObservation.absent(stamp), "no depth",
+                             message=f"only {100 * image.valid_fraction:.1f} % of the pixels have a reading")
+        prediction = self.tracker.predict(stamp)
+        found, considered, tracked = None, 0, False
+        if prediction is not None:
+            candidates = find_candidates(image, cam.fx, cam.fy, cfg, *self._window(prediction, image.step,
+                                                                                   image.coarse.shape))
+            considered = len(candidates)
+            found = self._first_hand(image, self._near_prediction(candidates, prediction, image.step))
+            tracked = found is not None
+        if found is None:
+            candidates = find_candidates(image, cam.fx, cam.fy, cfg)
+            considered += len(candidates)
+            found = self._first_hand(image, candidates)
+        if found is None:
+            return Detection(HandObservation.absent(stamp), "no hand", candidates=considered)
+        parts, openness, pose = found
+        position = palm_centre(pose, openness.is_open, cfg)
+        self.tracker.update(stamp, position)
+        observation = HandObservation(
+            stamp=stamp, present=True, position=position, orientation=pose.orientation,
+            orientation_confidence=pose.confidence, is_open=openness.is_open,
+            open_confidence=openness.confidence, u=pose.pixel[0], v=pose.pixel[1],
+            confidence=_hand_confidence(parts.palm_radius * parts.surface_depth / np.sqrt(cam.fx * cam.fy), cfg))
+        return Detection(observation, "hand", tracked=tracked, candidates=considered, parts=parts, pose=pose,
+                         openness=openness)
+
+    def reset(self) -> None:
+        """Forget the track (e.g. after a jump in time)."""
+        self.tracker.reset()
+
+    def _window(self, prediction: TrackPrediction, step: int, shape: Tuple[int, int]):
+        """(coarse window, depth range) around ``prediction``."""
+        cam = self.intrinsics
+        z = max(float(prediction.position[2]), self.cfg.min_range)
+        col, row = cam.project(np.array([prediction.position[0], prediction.position[1], z])) / step
+        half_c, half_r = cam.fx * prediction.window / z / step, cam.fy * prediction.window / z / step
+        window = (int(np.clip(row - half_r, 0, shape[0])), int(np.clip(col - half_c, 0, shape[1])),
+                  int(np.clip(row + half_r + 1, 0, shape[0])), int(np.clip(col + half_c + 1, 0, shape[1])))
+        return window, (z - prediction.depth_window, z + prediction.depth_window)
+
+    def _near_prediction(self, candidates: List[HandCandidate], prediction: TrackPrediction,
+                         step: int) -> List[HandCandidate]:
+        """The candidates whose coarse palm centre is within the track's jump limit, closest first."""
+        cam = self.intrinsics
+        scored = []
+        for candidate in candidates:
+            row, col = candidate.centre
+            point = cam.back_project(col * step, row * step, candidate.near)
+            gap = float(np.linalg.norm(point - prediction.position))
+            if gap <= prediction.max_jump:
+                scored.append((gap, candidate))
+        return [c for _, c in sorted(scored, key=lambda pair: pair[0])]
+
+    def _first_hand(self, image, candidates: List[HandCandidate]):
+        """(parts, openness, pose) of the first candidate that holds up at full resolution, or None."""
+        cam, cfg = self.intrinsics, self.cfg
+        for candidate in candidates[:MAX_REFINED]:
+            parts = extract_hand_parts(image, candidate, cfg)
+            if parts is None:
+                continue
+            radius = parts.palm_radius * parts.surface_depth / np.sqrt(cam.fx * cam.fy)
+            if not cfg.min_palm_radius <= radius <= cfg.max_palm_radius:
+                continue
+            pose = estimate_palm_pose(parts, cam, cfg)
+            return parts, classify_openness(parts, pose, cam, cfg), pose
+        return None

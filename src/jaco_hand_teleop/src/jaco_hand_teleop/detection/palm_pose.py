@@ -1,0 +1,67 @@
+"""Palm centre in 3-D and palm orientation: normal from a plane fit to the palm disc, in-plane x axis away from
+the forearm (or towards the fingers when no forearm is seen)."""
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.spatial.transform import Rotation
+
+from jaco_hand_teleop.camera.intrinsics import CameraIntrinsics
+from jaco_hand_teleop.detection.detector_config import DetectorConfig
+from jaco_hand_teleop.detection.hand_parts import HandParts
+
+PLANE_DISC = 0.8          # [palm radii] disc of points used for the plane fit
+MAX_FIT_POINTS = 600      # the plane fit sub-samples to about this many points
+MIN_DIRECTION_PIXELS = 20  # fewer forearm / finger pixels than this give no direction cue
+DIRECTION_TRUST = {"forearm": 1.0, "fingers": 0.6, "none": 0.0}  # how far each x-axis cue is trusted
+
+
+@dataclass(frozen=True)
+class PalmPose:
+    """Palm centre and orientation in the camera optical frame."""
+
+    surface_point: np.ndarray  # [m] palm (or fist) surface point seen at the palm centre pixel
+    orientation: np.ndarray   # quaternion (x, y, z, w): z = palm normal towards the camera, x = to the fingers
+    normal: np.ndarray        # unit palm normal (the orientation's z axis)
+    finger_axis: np.ndarray   # unit vector towards the middle finger (the orientation's x axis)
+    confidence: float         # [0..1] of the orientation
+    plane_rms: float          # [m] residual of the plane fit
+    direction_cue: str        # "forearm", "fingers" or "none": what fixed the x axis
+    pixel: tuple              # (u, v) [px] palm centre column and row in the image
+
+
+def hand_points(parts: HandParts, select: np.ndarray, intrinsics: CameraIntrinsics, limit: int) -> np.ndarray:
+    """Camera-frame points [m] (N x 3) of the selected pixels of ``parts`` that have a reading, sub-sampled to ~limit."""
+    rows, cols = np.nonzero(select & (parts.depth > 0))
+    stride = max(1, rows.size // limit)
+    rows, cols = rows[::stride], cols[::stride]
+    return intrinsics.back_project(cols + parts.origin[1], rows + parts.origin[0], parts.depth[rows, cols])
+
+
+def estimate_palm_pose(parts: HandParts, intrinsics: CameraIntrinsics, cfg: DetectorConfig) -> PalmPose:
+    """The palm's surface point and orientation seen by the camera ``intrinsics``."""
+    u = parts.centre[1] + parts.origin[1]
+    v = parts.centre[0] + parts.origin[0]
+    surface_point = intrinsics.back_project(u, v, parts.surface_depth)
+    disc = hand_points(parts, (parts.radial <= PLANE_DISC) & parts.mask, intrinsics, MAX_FIT_POINTS)
+    normal = np.array([0.0, 0.0, -1.0])
+    rms = np.inf
+    if disc.shape[0] >= 3:
+        centred = disc - disc.mean(axis=0)
+        _, singular, vt = np.linalg.svd(centred, full_matrices=False)
+        normal = vt[2] if vt[2][2] < 0 else -vt[2]
+        rms = float(singular[2] / np.sqrt(disc.shape[0]))
+    cue, direction = "none", np.array([0.0, -1.0, 0.0])
+    for name, select, sign in (("forearm", parts.forearm, -1.0), ("fingers", parts.fingers, 1.0)):
+        if np.count_nonzero(select) >= MIN_DIRECTION_PIXELS:
+            cue = name
+            direction = sign * (hand_points(parts, select, intrinsics, MAX_FIT_POINTS).mean(axis=0) - surface_point)
+            break
+    x_axis = direction - np.dot(direction, normal) * normal
+    if np.linalg.norm(x_axis) < 1e-9:
+        cue, x_axis = "none", np.cross([1.0, 0.0, 0.0], normal)
+    x_axis /= np.linalg.norm(x_axis)
+    rotation = np.column_stack((x_axis, np.cross(normal, x_axis), normal))
+    plane_confidence = 1.0 / (1.0 + (rms / cfg.plane_rms_scale) ** 2)
+    return PalmPose(surface_point=surface_point, finger_axis=x_axis, orientation=Rotation.from_matrix(rotation).as_quat(),
+                    normal=normal, confidence=float(plane_confidence * DIRECTION_TRUST[cue]), plane_rms=rms,
+                    direction_cue=cue, pixel=(int(round(u)), int(round(v))))

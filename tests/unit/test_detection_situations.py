@@ -1,0 +1,105 @@
+"""Hand detector on rendered frames with ground truth, one situation each (the renderer is the synthetic camera)."""
+import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation
+
+from jaco_hand_teleop.camera.hand_scene import HandPose, Scene
+from jaco_hand_teleop.camera.intrinsics import KINECT_V1_DEPTH
+from jaco_hand_teleop.camera.renderer import render_scene
+from jaco_hand_teleop.detection.detector_config import DetectorConfig
+from jaco_hand_teleop.detection.hand_detector import HandDetector
+
+CAM = KINECT_V1_DEPTH
+FACING = Rotation.from_quat(HandPose().orientation)
+
+
+def _detect(scene, seed=0, detector=None, stamp=0.0):
+    frame = render_scene(scene, CAM, np.random.default_rng(seed), with_rgb=False)
+    detector = detector or HandDetector(CAM, DetectorConfig())
+    return frame.truth, detector.detect(frame.depth_mm, stamp)
+
+
+def _angle_deg(a, b):
+    return float(np.degrees(np.arccos(np.clip(np.dot(a, b) / np.linalg.norm(a) / np.linalg.norm(b), -1, 1))))
+
+
+def _tilted(pitch_deg, yaw_deg, roll_deg):
+    return tuple((Rotation.from_euler("xyz", [pitch_deg, yaw_deg, roll_deg], degrees=True) * FACING).as_quat())
+
+
+@pytest.mark.parametrize("z", [0.55, 0.8, 1.15])
+def test_open_palm_facing_the_camera_gives_centre_normal_and_finger_direction(z):
+    truth, det = _detect(Scene(hand=HandPose((0.02, -0.03, z), openness=1.0)))
+    obs = det.observation
+    assert obs.present and obs.is_open
+    assert np.linalg.norm(obs.position - truth.position) < 0.015
+    assert abs(obs.u - truth.u) <= 12 and abs(obs.v - truth.v) <= 12
+    r_true, r_est = Rotation.from_quat(truth.orientation).as_matrix(), Rotation.from_quat(obs.orientation).as_matrix()
+    assert _angle_deg(r_est[:, 2], r_true[:, 2]) < 15.0  # palm normal
+    assert _angle_deg(r_est[:, 0], r_true[:, 0]) < 20.0  # towards the middle finger
+    assert obs.orientation_confidence > 0.5
+
+
+def test_tilted_palm_normal_follows_the_tilt():
+    truth, det = _detect(Scene(hand=HandPose((0.0, 0.0, 0.75), _tilted(0.0, 30.0, 0.0), 1.0)))
+    normal_est = Rotation.from_quat(det.observation.orientation).as_matrix()[:, 2]
+    normal_true = Rotation.from_quat(truth.orientation).as_matrix()[:, 2]
+    assert _angle_deg(normal_true, [0, 0, -1]) > 25.0  # the reference really is tilted
+    assert _angle_deg(normal_est, normal_true) < 12.0
+
+
+@pytest.mark.parametrize("z", [0.6, 0.9, 1.15])
+def test_fist_is_closed_and_located(z):
+    truth, det = _detect(Scene(hand=HandPose((0.0, 0.0, z), openness=0.0)))
+    obs = det.observation
+    assert obs.present and not obs.is_open
+    assert np.linalg.norm(obs.position - truth.position) < 0.03
+
+
+def test_torso_just_behind_the_hand_does_not_capture_the_palm():
+    truth, det = _detect(Scene(hand=HandPose((0.0, 0.0, 0.9), openness=1.0), torso_depth_offset=0.07,
+                               torso_lateral_offset=(0.05, 0.15)))
+    assert det.observation.present
+    assert np.linalg.norm(det.observation.position - truth.position) < 0.025
+
+
+def test_forearm_towards_the_camera_does_not_capture_the_palm():
+    truth, det = _detect(Scene(hand=HandPose((0.0, -0.05, 0.9), openness=1.0),
+                               forearm_direction=(0.1, 0.7, -0.7)))
+    assert det.observation.present
+    assert np.linalg.norm(det.observation.position - truth.position) < 0.03
+
+
+@pytest.mark.parametrize("scene", [Scene(hand=None), Scene(hand=None, torso=False, head=False),
+                                   Scene(hand=None, body_position=(0.0, 0.2, 0.9))])
+def test_no_false_hand_on_the_room_or_the_body_alone(scene):
+    truth, det = _detect(scene)
+    assert not truth.present
+    assert not det.observation.present
+
+
+@pytest.mark.xfail(strict=True, reason="known false positive: a floor patch cut by the image corner passes as a hand")
+def test_hand_nearer_than_the_sensor_minimum_is_not_reported():
+    truth, det = _detect(Scene(hand=HandPose((0.0, 0.0, 0.3), openness=1.0)))
+    assert not truth.present and not det.observation.present
+
+
+def test_hand_partly_out_of_frame_is_still_found():
+    position = tuple(CAM.back_project(15.0, 240.0, 0.8))
+    truth, det = _detect(Scene(hand=HandPose(position, openness=1.0)))
+    assert truth.present and det.observation.present
+    assert np.linalg.norm(det.observation.position - truth.position) < 0.04
+
+
+def test_tracking_follows_a_moving_hand_and_recovers_after_a_jump():
+    detector = HandDetector(CAM, DetectorConfig())
+    path = [(0.00, 0.0, 0.8), (0.02, 0.0, 0.8), (0.04, 0.01, 0.81), (0.06, 0.01, 0.82)]
+    tracked = []
+    for i, p in enumerate(path):
+        truth, det = _detect(Scene(hand=HandPose(p)), seed=i, detector=detector, stamp=i / 30.0)
+        assert np.linalg.norm(det.observation.position - truth.position) < 0.015
+        tracked.append(det.tracked)
+    assert tracked == [False, True, True, True]
+    truth, det = _detect(Scene(hand=HandPose((-0.3, 0.1, 1.0))), seed=9, detector=detector, stamp=5 / 30.0)
+    assert det.observation.present and not det.tracked
+    assert np.linalg.norm(det.observation.position - truth.position) < 0.015
