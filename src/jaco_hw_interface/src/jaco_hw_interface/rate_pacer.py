@@ -4,13 +4,15 @@ from typing import Callable
 
 class RatePacer:
     """Deadlines every ``period`` [s] on ``clock()`` [s]; :meth:`wait` sleeps (``sleep(seconds)``) until the next.
-    A cycle that overran by a whole period re-anchors the schedule instead of bursting to catch up (a burst would
-    overfill a device FIFO such as the Jaco's)."""
+    A late wake-up keeps the schedule (the next cycle comes sooner, so the average rate holds: the Jaco needs
+    100 points per second), but one more than ``max_lag`` periods late re-anchors it instead of bursting to catch up
+    (a burst would fill a device FIFO such as the Jaco's)."""
 
-    def __init__(self, period: float, clock: Callable[[], float], sleep: Callable[[float], None]):
+    def __init__(self, period: float, clock: Callable[[], float], sleep: Callable[[float], None],
+                 max_lag: float = 2.0):
         if not period > 0:
             raise ValueError(f"period must be > 0 s, got {period!r}")
-        self.period, self.clock, self.sleep = float(period), clock, sleep
+        self.period, self.clock, self.sleep, self.max_lag = float(period), clock, sleep, float(max_lag)
         self.deadline = clock() + self.period
         self.overruns = 0
 
@@ -20,7 +22,7 @@ class RatePacer:
         if remaining > 0:
             self.sleep(remaining)
         now = self.clock()
-        if now - self.deadline > self.period:
+        if now - self.deadline > self.max_lag * self.period:
             self.overruns += 1
             self.deadline = now + self.period
         else:

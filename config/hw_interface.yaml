@@ -1,0 +1,35 @@
+# hw_interface node (jaco_hw_interface): the ros_control-style loop around one backend.
+hw_interface:
+  type: pybullet              # backend: pybullet (simulation) | kinova (the real Jaco over USB)
+  rate: 100.0                 # [Hz] read -> write loop; the Jaco needs exactly 100
+  watchdog_timeout: 0.05      # [s] a velocity command older than this commands zero
+  urdf_path: ""               # URDF file; empty = the /robot_description parameter
+  arm_joints: [j2n6s300_joint_1, j2n6s300_joint_2, j2n6s300_joint_3, j2n6s300_joint_4, j2n6s300_joint_5, j2n6s300_joint_6]
+  finger_joints: [j2n6s300_joint_finger_1, j2n6s300_joint_finger_2, j2n6s300_joint_finger_3]
+  home: [4.8047, 2.9248, 1.0020, 4.2032, 1.4458, 1.3233]  # [rad] Kinova's home, arm joint order
+  homing_speed_fraction: 0.3  # [-] of each joint's URDF velocity limit
+  reconnect_interval: 1.0     # [s] between reconnection attempts after a hardware fault
+  publish_clock: false        # publish /clock from the loop (set /use_sim_time true for the other nodes)
+  real_time_factor: 1.0       # [-] with publish_clock: simulated seconds per wall second
+  diagnostics_rate: 1.0       # [Hz] /diagnostics
+  pybullet:
+    gui: false                # PyBullet window (needs a display)
+    physics_rate: 240.0       # [Hz] fixed physics step, independent of the loop rate
+    gravity: 9.81             # [m/s^2]
+    initial_position: [4.8047, 2.9248, 1.0020, 4.2032, 1.4458, 1.3233]  # [rad] arm at start
+    default_effort: 30.0      # [N m] motor effort where the URDF gives none
+    table: true               # table under the base and a cube to grasp
+    table_center: [0.1, -0.3] # [m] (x, y) in the base frame
+    table_size: [1.0, 1.0, 0.04]  # [m] (x, y, thickness)
+    table_top: 0.0            # [m] height of the table top in the base frame
+    object_position: [0.25, -0.45]  # [m] (x, y) of the cube on the table
+    object_size: 0.05         # [m] cube edge
+    object_mass: 0.05         # [kg]
+    friction: 1.5             # [-] lateral friction of fingers, cube and table
+  kinova:
+    sdk_path: /opt/kinova/API/USBCommandLayerUbuntu.so  # Kinova's SDK library
+    serial: ""                # arm serial number; empty = the first arm found
+    check_usb: true           # look for USB vendor 0x22CD first, for a one-line diagnosis
+    finger_closed: 6800.0     # [ticks] finger reading when closed: ~6800 Jaco2, ~5400 Jaco v1
+    start_attempts: 5         # GetDevices attempts at start (the SDK's intermittent error 1015)
+    init_fingers: true        # InitFingers at start (moves the fingers once)

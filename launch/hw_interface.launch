@@ -1,0 +1,20 @@
+<launch>
+  <!-- The hardware interface (config/hw_interface.yaml): the PyBullet simulation by default, the real Jaco with
+       type:=kinova. roslaunch launch/hw_interface.launch [type:=kinova] [gui:=true] [sim_time:=true]
+       Publishes /joint_states, /diagnostics (and /clock with sim_time); takes
+       /joint_group_velocity_controller/command, /joint_trajectory, /gripper/command; services /hw_interface/*. -->
+  <arg name="type" default="pybullet" doc="backend: pybullet | kinova"/>
+  <arg name="gui" default="false" doc="PyBullet window (needs a display)"/>
+  <arg name="sim_time" default="false" doc="the loop publishes /clock and sets /use_sim_time"/>
+  <arg name="real_time_factor" default="1.0" doc="with sim_time: simulated seconds per wall second"/>
+  <arg name="urdf" default="$(dirname)/../src/jaco_description/urdf/j2n6s300.urdf"/>
+  <param if="$(arg sim_time)" name="use_sim_time" value="true"/>
+  <rosparam command="load" file="$(dirname)/../config/hw_interface.yaml"/>
+  <node pkg="jaco_hw_interface" type="hw_interface" name="hw_interface" output="screen" required="true">
+    <param name="type" value="$(arg type)"/>
+    <param name="urdf_path" value="$(arg urdf)"/>
+    <param name="publish_clock" value="$(arg sim_time)"/>
+    <param name="real_time_factor" value="$(arg real_time_factor)"/>
+    <param name="pybullet/gui" value="$(arg gui)"/>
+  </node>
+</launch>
