@@ -30,19 +30,23 @@ def random_configuration(chain, rng: np.random.Generator) -> np.ndarray:
 
 def solve_pose_iteratively(chain, target: np.ndarray, q0: np.ndarray, settings: VelocityIkSettings,
                            max_steps: int = 200, max_joint_step: float = 0.2, position_tolerance: float = 1e-3,
-                           orientation_tolerance: float = 0.01) -> IterativeIkResult:
+                           orientation_tolerance: float = 0.01, stall_steps: int = 30) -> IterativeIkResult:
     """Drive ``chain`` from ``q0`` to the 4x4 ``target`` (position only for arms under 6 DOF); each step moves
-    each joint at most ``max_joint_step`` [rad] (the whole step is scaled) and stays within the joint limits."""
+    each joint at most ``max_joint_step`` [rad] (the whole step is scaled) and stays within the joint limits.
+    Gives up after ``max_steps``, or when the error has not shrunk by 1 % over ``stall_steps`` steps."""
     position_only = chain.dof < FULL_TASK_DOF
     q = np.array(q0, float)
     step_limits = np.full(chain.dof, float(max_joint_step))
     steps = 0
+    history = []
     while True:
         error = pose_error(target, chain.fk(q))
         position_error, orientation_error = float(np.linalg.norm(error[:3])), float(np.linalg.norm(error[3:]))
         if position_error <= position_tolerance and (position_only or orientation_error <= orientation_tolerance):
             return IterativeIkResult(q, True, steps, position_error, orientation_error)
-        if steps == max_steps:
+        history.append(position_error + (0.0 if position_only else 0.1 * orientation_error))  # [m], 0.1 m/rad
+        stalled = len(history) > stall_steps and history[-1] > 0.99 * history[-1 - stall_steps]
+        if steps == max_steps or stalled:
             return IterativeIkResult(q, False, steps, position_error, orientation_error)
         twist = error[:3] if position_only else error
         step = solve_velocity_ik(chain.jacobian, q, twist, chain.lower, chain.upper, step_limits, settings)
