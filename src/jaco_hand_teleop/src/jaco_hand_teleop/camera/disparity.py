@@ -11,7 +11,7 @@ import numpy as np
 RAW_SCALE = -0.0030711016     # [1/m per raw count]
 RAW_OFFSET = 3.3309495161     # [1/m]
 RAW_INVALID = 2047            # the Kinect's "no reading" value
-_RAW_MAX_VALID = 1083         # the largest raw value with a positive finite depth (the formula's pole is ~1084.6)
+_RAW_MAX_VALID = 1079         # the largest raw value whose depth fits in uint16 mm (< 65.535 m; pole at ~1084.6)
 
 
 def disparity_to_mm(raw: np.ndarray) -> np.ndarray:
@@ -24,8 +24,9 @@ def disparity_to_mm(raw: np.ndarray) -> np.ndarray:
 
 
 def mm_to_disparity(depth_mm: np.ndarray) -> np.ndarray:
-    """Raw 11-bit disparities (uint16) of depths [mm]; 0 mm (no reading) and depths beyond the sensor's
-    representable range (raw outside 0..1083) give RAW_INVALID."""
+    """Raw 11-bit disparities (uint16) of depths [mm]; 0 mm (no reading) and depths the sensor cannot represent
+    (raw outside 0..1079) give RAW_INVALID. Exact inverse of disparity_to_mm from 0.57 m on, where one count is
+    more than 1 mm; nearer, within 1 mm."""
     mm = np.asarray(depth_mm, np.float32)
     with np.errstate(divide="ignore"):
         raw = np.rint((np.float32(1000.0) / mm - np.float32(RAW_OFFSET)) / np.float32(RAW_SCALE))

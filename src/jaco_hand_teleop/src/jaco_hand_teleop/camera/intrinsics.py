@@ -37,5 +37,6 @@ class CameraIntrinsics:
         return np.stack([(u - self.cx) * z / self.fx, (v - self.cy) * z / self.fy, z], -1)
 
 
-# The Kinect v1 depth camera at 640x480 (OpenKinect / ROS openni defaults for the IR camera).
+# The Kinect v1 at 640x480, nominal values (ROS openni_camera defaults): the IR (depth) camera and the RGB camera.
 KINECT_V1_DEPTH = CameraIntrinsics(width=640, height=480, fx=580.0, fy=580.0, cx=319.5, cy=239.5)
+KINECT_V1_RGB = CameraIntrinsics(width=640, height=480, fx=525.0, fy=525.0, cx=319.5, cy=239.5)
