@@ -1,7 +1,6 @@
 """The fakenect dump writer against fakenect's file format, parsed here by hand, and the Kinect driver core
 playing such a dump back through fakenect's libfreenect (the real C library, via ctypes), plus the clear errors
 without a Kinect. fakenect keeps its playback state in globals: one playback per process, so one test plays."""
-import os
 import re
 
 import numpy as np

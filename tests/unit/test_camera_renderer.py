@@ -5,7 +5,9 @@ import pytest
 from jaco_hand_teleop.camera.hand_model import PALM_HALF_THICKNESS
 from jaco_hand_teleop.camera.hand_scene import HandPose, Scene, random_scene
 from jaco_hand_teleop.camera.intrinsics import KINECT_V1_DEPTH
+from jaco_hand_teleop.camera.kinect_noise import apply_kinect_noise
 from jaco_hand_teleop.camera.primitives import HAND_PARTS, Part
+from jaco_hand_teleop.camera import renderer
 from jaco_hand_teleop.camera.renderer import render_scene
 
 K = KINECT_V1_DEPTH
@@ -67,3 +69,14 @@ def test_random_scenes_render_with_valid_types():
         assert frame.depth_mm.dtype == np.uint16 and frame.depth_mm.shape == (K.height, K.width)
         assert frame.rgb.dtype == np.uint8 and frame.rgb.shape == (K.height, K.width, 3)
         assert frame.truth.is_finite()
+
+
+def test_cached_room_and_body_region_give_the_full_frame_sensor_model():
+    # the renderer recomputes projector shadow and edge holes only where the body is; the sensor model run on
+    # the whole frame with the same random draws must give the same image
+    for seed in range(4):
+        scene = random_scene(np.random.default_rng(seed), p_absent=0.0)
+        frame = render_scene(scene, rng=np.random.default_rng(seed))
+        whole = apply_kinect_noise(frame.inverse_depth, K.fx, np.random.default_rng(seed))
+        np.testing.assert_array_equal(frame.depth_mm, whole)
+        np.testing.assert_array_equal(frame.rgb, renderer._shade(frame.inverse_depth, frame.labels, K.fx))

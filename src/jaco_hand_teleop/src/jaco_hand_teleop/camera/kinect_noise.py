@@ -70,11 +70,18 @@ def shadowed(proj_u: np.ndarray, running_min: np.ndarray) -> np.ndarray:
     return proj_u > running_min + np.float32(0.5)
 
 
+def depth_edges(inverse_depth: np.ndarray, jump: float) -> np.ndarray:
+    """Pixels whose 3x3 neighbourhood spans more than ``jump`` [1/m] of inverse depth (depth discontinuities)."""
+    kernel = np.ones((3, 3), np.uint8)
+    return cv2.subtract(cv2.dilate(inverse_depth, kernel), cv2.erode(inverse_depth, kernel)) > np.float32(jump)
+
+
 def apply_kinect_noise(inverse_depth: np.ndarray, fx: float, rng: np.random.Generator,
-                       model: KinectNoise = KinectNoise(), shadow: Optional[np.ndarray] = None) -> np.ndarray:
+                       model: KinectNoise = KinectNoise(), shadow: Optional[np.ndarray] = None,
+                       edges: Optional[np.ndarray] = None) -> np.ndarray:
     """Depth [mm] (uint16, 0 = no reading) a Kinect would report for exact ``inverse_depth`` [1/m] (float32,
-    0 = nothing); ``fx`` [px] is the focal length, ``rng`` draws the noise. ``shadow`` is the projector shadow
-    mask when the caller already knows it (else computed here, if the model has a projector shadow)."""
+    0 = nothing); ``fx`` [px] is the focal length, ``rng`` draws the noise. ``shadow`` (projector shadow) and
+    ``edges`` (depth_edges with model.edge_jump) are masks the caller may already know; else computed here."""
     inv = inverse_depth.astype(np.float32, copy=False)
     # raw = (inv - RAW_OFFSET) / RAW_SCALE + noise, rounded and saturated to uint16 in one OpenCV pass;
     # nothing there (inv = 0) lands beyond the last valid count and so reads 0 mm
@@ -88,8 +95,8 @@ def apply_kinect_noise(inverse_depth: np.ndarray, fx: float, rng: np.random.Gene
         np.putmask(raw, shadow, RAW_INVALID)
     depth_mm = np.take(disparity_lut(model.min_range, model.max_range), raw)
     if model.edge_hole_probability > 0:
-        kernel = np.ones((3, 3), np.uint8)
-        edges = cv2.subtract(cv2.dilate(inv, kernel), cv2.erode(inv, kernel)) > np.float32(model.edge_jump)
-        edges &= _random_slice(_hole_bank(inv.size, model.edge_hole_probability), inv.shape, rng)
-        np.putmask(depth_mm, edges, 0)
+        if edges is None:
+            edges = depth_edges(inv, model.edge_jump)
+        holes = edges & _random_slice(_hole_bank(inv.size, model.edge_hole_probability), inv.shape, rng)
+        np.putmask(depth_mm, holes, 0)
     return depth_mm

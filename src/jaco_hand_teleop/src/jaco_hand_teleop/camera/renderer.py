@@ -14,8 +14,8 @@ import numpy as np
 
 from jaco_hand_teleop.camera.hand_scene import Scene, body_primitives
 from jaco_hand_teleop.camera.intrinsics import KINECT_V1_DEPTH, CameraIntrinsics
-from jaco_hand_teleop.camera.kinect_noise import (BASELINE, KinectNoise, apply_kinect_noise, min_from_right,
-                                                  projector_columns, shadowed)
+from jaco_hand_teleop.camera.kinect_noise import (BASELINE, KinectNoise, apply_kinect_noise, depth_edges,
+                                                  min_from_right, projector_columns, shadowed)
 from jaco_hand_teleop.camera.primitives import AxisBox, Part
 from jaco_hand_teleop.camera.ray_casting import RayGrid, draw
 from jaco_hand_teleop.hand_observation import HandObservation
@@ -66,6 +66,7 @@ class _RoomLayer:
     rgb: np.ndarray
     proj_min: np.ndarray    # running minimum of the projector column from the right [px]
     shadow: np.ndarray
+    edges: np.ndarray       # depth_edges with the default KinectNoise.edge_jump
 
 
 @functools.lru_cache(maxsize=4)
@@ -104,8 +105,9 @@ def _room(intrinsics: CameraIntrinsics, room: bool, wall: float, floor: float, s
         draw(grid, box, inv, labels)
     proj_u = projector_columns(inv, intrinsics.fx)
     proj_min = min_from_right(proj_u)
-    layer = _RoomLayer(inv, labels, _shade(inv, labels, intrinsics.fx), proj_min, shadowed(proj_u, proj_min))
-    for array in (layer.inverse_depth, layer.labels, layer.rgb, layer.proj_min, layer.shadow):
+    layer = _RoomLayer(inv, labels, _shade(inv, labels, intrinsics.fx), proj_min, shadowed(proj_u, proj_min),
+                       depth_edges(inv, KinectNoise.edge_jump))
+    for array in (layer.inverse_depth, layer.labels, layer.rgb, layer.proj_min, layer.shadow, layer.edges):
         array.flags.writeable = False
     return layer
 
@@ -121,6 +123,28 @@ def _body_shadow(room: _RoomLayer, inv: np.ndarray, fx: float, rows: slice, cols
     right = room.proj_min[rows, cols.stop] if cols.stop < width else None
     shadow[rows, left:cols.stop] = shadowed(proj_u, min_from_right(proj_u, right))
     return shadow
+
+
+def _grown(rows: slice, cols: slice, margin: int, shape) -> Tuple[slice, slice]:
+    return (slice(max(0, rows.start - margin), min(shape[0], rows.stop + margin)),
+            slice(max(0, cols.start - margin), min(shape[1], cols.stop + margin)))
+
+
+def _inner(outer: Tuple[slice, slice], inner: Tuple[slice, slice]) -> Tuple[slice, slice]:
+    """``inner`` as a window into the array cut out by ``outer``."""
+    return tuple(slice(i.start - o.start, i.stop - o.start) for o, i in zip(outer, inner))
+
+
+def _update_3x3(whole: np.ndarray, body: Optional[Tuple[slice, slice]], op) -> np.ndarray:
+    """``whole`` (a cached result of the 3x3 filter ``op`` over the room) with the pixels the body can change
+    (its region and a 1 px ring) recomputed; ``op`` runs on a 2 px margin so that ring sees full neighbourhoods."""
+    if body is None:
+        return whole
+    out = whole.copy()
+    ring = _grown(*body, 1, whole.shape)
+    outer = _grown(*body, 2, whole.shape)
+    out[ring] = op(outer)[_inner(outer, ring)]
+    return out
 
 
 def _truth(scene: Scene, intrinsics: CameraIntrinsics, noise: KinectNoise) -> HandObservation:
@@ -157,21 +181,19 @@ def render_scene(scene: Scene, intrinsics: CameraIntrinsics = KINECT_V1_DEPTH,
             c0, c1 = min(c0, win[1].start), max(c1, win[1].stop)
     body = (slice(r0, r1), slice(c0, c1)) if r0 < r1 else None
     if noise:
-        shadow = None
+        shadow = edges = None
         if noise_model.projector_shadow:
             shadow = room.shadow if body is None else _body_shadow(room, inv, intrinsics.fx, *body)
+        if noise_model.edge_hole_probability > 0 and noise_model.edge_jump == KinectNoise.edge_jump:
+            edges = _update_3x3(room.edges, body, lambda win: depth_edges(inv[win], noise_model.edge_jump))
         depth_mm = apply_kinect_noise(inv, intrinsics.fx, rng if rng is not None else np.random.default_rng(),
-                                      noise_model, shadow)
+                                      noise_model, shadow, edges)
     else:
         in_range = (inv >= 1.0 / noise_model.max_range) & (inv <= 1.0 / noise_model.min_range)
         with np.errstate(divide="ignore"):
             depth_mm = np.where(in_range, np.rint(1000.0 / inv), 0).astype(np.uint16)
     rgb = None
     if with_rgb:
-        rgb = room.rgb.copy()
-        if body is not None:   # shade the body region plus a 1 px margin (the Sobel kernel's reach)
-            rows = slice(max(0, r0 - 1), min(intrinsics.height, r1 + 1))
-            cols = slice(max(0, c0 - 1), min(intrinsics.width, c1 + 1))
-            rgb[rows, cols] = _shade(inv[rows, cols], labels[rows, cols], intrinsics.fx)
+        rgb = _update_3x3(room.rgb, body, lambda win: _shade(inv[win], labels[win], intrinsics.fx))
     return RenderedFrame(depth_mm=depth_mm, rgb=rgb, truth=_truth(scene, intrinsics, noise_model),
                          inverse_depth=inv, labels=labels)
