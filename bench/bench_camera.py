@@ -2,10 +2,10 @@
 """Render time of the synthetic Kinect at 640x480: median and p99 per frame on a fixed set of random scenes.
 
 Rows: the renderer as the synthetic_camera node uses it (depth with the Kinect noise model + RGB), depth only,
-and depth without noise; beside two baselines measured in the same run on the same scenes (the first 20): the same ray casting
-without its speed-ups (every primitive cast over the whole frame, the room re-cast every frame, the projector
-shadow over the whole frame), and PyBullet's CPU renderer (ER_TINY_RENDERER) drawing the same primitives (depth
-and RGB, no noise; its ellipsoids as spheres)."""
+and depth without noise; beside two baselines measured in the same run on the first 20 of the same scenes: the
+same ray casting without its speed-ups (every primitive cast over the whole frame, the room re-cast every frame,
+shadow and edge holes over the whole frame), and PyBullet's CPU renderer (ER_TINY_RENDERER) drawing the same
+primitives (depth and RGB, no noise; its ellipsoids as spheres)."""
 import numpy as np
 import pybullet
 from bench_kinematics import timed   # median and p99 [us] of fn over inputs (this script's folder is on sys.path)
