@@ -13,6 +13,7 @@
   <depend>trajectory_msgs</depend>
   <depend>diagnostic_msgs</depend>
   <depend>rosgraph_msgs</depend>
+  <exec_depend>python3-usb</exec_depend>
   <exec_depend>jaco_description</exec_depend>
   <exec_depend>jaco_hand_teleop</exec_depend>
 </package>

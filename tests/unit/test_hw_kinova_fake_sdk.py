@@ -143,8 +143,11 @@ def test_stream_is_100_hz_angular_velocity_in_degrees_per_second(sdk):
     intervals = np.diff([stamp for stamp, _ in records])
     assert np.median(intervals) == pytest.approx(PERIOD, abs=0.0005)
     assert sdk.FakeKinova_MaxFifo() <= 3  # the arm's FIFO never fills: it stops when the stream stops
-    # the fake integrates what it received for as long as it received it: about 1 s at the commanded speed
-    assert moved / np.degrees(velocity) == pytest.approx(np.ones(6), abs=0.1)
+    # the fake integrates what it received (10 ms of motion per point): every joint moved in proportion to its
+    # commanded deg/s, for at most the 1 s streamed (less when late points let the FIFO run dry, as on the arm)
+    seconds_of_motion = moved / np.degrees(velocity)
+    assert seconds_of_motion == pytest.approx(np.full(6, seconds_of_motion[0]), rel=1e-3)
+    assert 0.5 < seconds_of_motion[0] <= 1.0 + PERIOD
 
 
 def test_when_commands_stop_the_stream_goes_to_zero_and_the_arm_stops(sdk):

@@ -31,7 +31,9 @@ class CommandMode(enum.Enum):
 
 @dataclass
 class JointCommand:
-    """The command of one cycle: the arm (velocity or position, see ``mode``) and the gripper closure."""
+    """The command of one cycle: the arm (velocity or position, see ``mode``) and the gripper closure. After the
+    safety layer, ``velocity`` is always the one to apply (in POSITION mode the velocity that reaches ``position``
+    in one period), so a velocity-only device can follow both modes."""
 
     mode: CommandMode
     velocity: np.ndarray   # [rad/s | m/s] arm joints, ``RobotLimits.arm`` order
