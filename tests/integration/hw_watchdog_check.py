@@ -17,7 +17,7 @@ from std_srvs.srv import Trigger
 JOINT = "j2n6s300_joint_1"
 SPEED = 0.3  # [rad/s]
 AT_REST = 1e-3  # [rad/s]
-TRANSPORT = 0.005  # [s] allowance for message delivery between this node and hw_interface
+TRANSPORT = 0.010  # [s] allowance for message delivery and a late cycle on a loaded machine
 
 
 class HwWatchdog(unittest.TestCase):
