@@ -108,3 +108,11 @@ def test_closed_gripper_holds_the_cube_while_the_arm_lifts_it():
     tool_rise = chain.fk(backend.state.arm_position)[2, 3]  # it started at height 0
     assert tool_rise == pytest.approx(0.15, abs=0.02)
     assert lifted[2] == pytest.approx(tool_rise, abs=0.03)
+
+
+def test_lost_physics_server_is_a_fault_not_a_crash():
+    loop, backend = _test_arm()
+    _run(loop, 0.0, 0.1, [0.1, 0.0, 0.0])
+    backend.client.disconnect()  # as when the GUI window is closed
+    result = loop.update(0.11, PERIOD)
+    assert result.mode.value == "fault" and result.fault.startswith("PyBullet:")

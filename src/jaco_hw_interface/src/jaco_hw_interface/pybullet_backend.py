@@ -48,6 +48,7 @@ class PyBulletBackend(RobotHW):
         import pybullet
         from pybullet_utils.bullet_client import BulletClient
         self.config = config
+        self._pybullet_error = pybullet.error
         try:
             self.client = BulletClient(connection_mode=pybullet.GUI if config.gui else pybullet.DIRECT)
         except Exception as exc:  # pybullet raises bare errors (e.g. no display for the GUI)
@@ -106,6 +107,12 @@ class PyBulletBackend(RobotHW):
         return scene
 
     def read(self, time: float, period: float) -> None:
+        try:
+            self._step_and_read(time)
+        except self._pybullet_error as exc:  # e.g. the GUI window was closed
+            raise HardwareError(f"PyBullet: {exc}") from None
+
+    def _step_and_read(self, time: float) -> None:
         if self.sim_time is None:
             self.sim_time = float(time)
         steps = min(int(math.floor((time - self.sim_time) / self.dt + 1e-9)), int(MAX_CATCH_UP / self.dt))
@@ -121,6 +128,12 @@ class PyBulletBackend(RobotHW):
         s.stamp = float(time)
 
     def write(self, time: float, period: float) -> None:
+        try:
+            self._send_motor_commands()
+        except self._pybullet_error as exc:
+            raise HardwareError(f"PyBullet: {exc}") from None
+
+    def _send_motor_commands(self) -> None:
         self.client.setJointMotorControlArray(self.robot, self.arm_ids, self.client.VELOCITY_CONTROL,
                                               targetVelocities=[float(v) for v in self.command.velocity],
                                               forces=self.arm_effort)
@@ -140,4 +153,4 @@ class PyBulletBackend(RobotHW):
 
     def diagnostics(self) -> Dict[str, str]:
         return {"physics rate [Hz]": f"{self.config.physics_rate:g}", "physics steps": str(self.steps),
-                "simulated time [s]": f"{(self.sim_time or 0.0):.3f}"}
+                "physics time [s]": f"{(self.sim_time or 0.0):.3f}"}
