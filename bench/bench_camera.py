@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Render time of the synthetic Kinect at 640x480: median and p99 per frame on a fixed set of random scenes.
 
-Rows: the renderer as the synthetic_camera node uses it (depth with the Kinect noise model + RGB), depth only,
+Rows: the renderer as the synthetic_camera node uses it (depth with the Kinect noise model + RGB), the same on
+one scene over and over (its geometry cached, only the noise drawn anew), depth only,
 and depth without noise; beside two baselines measured in the same run on the first 20 of the same scenes: the
 same ray casting without its speed-ups (every primitive cast over the whole frame, the room re-cast every frame,
 shadow and edge holes over the whole frame), and PyBullet's CPU renderer (ER_TINY_RENDERER) drawing the same
@@ -72,6 +73,8 @@ def main():
     renderer.render_scene(scenes[0], rng=rng)                    # fills the caches (as after a node's first frame)
     rows = [
         ("synthetic camera: depth + noise + RGB", lambda s: renderer.render_scene(s, rng=rng), scenes),
+        ("same, the scene repeated (a still hand)", lambda s: renderer.render_scene(s, rng=rng),
+         [scenes[1]] * len(scenes)),
         ("depth + noise, no RGB", lambda s: renderer.render_scene(s, rng=rng, with_rgb=False), scenes),
         ("depth, no noise, no RGB", lambda s: renderer.render_scene(s, noise=False, with_rgb=False), scenes),
         ("baseline: same casting, no windows/caches", lambda s, g=WholeFrameGrid(K): render_without_speedups(

@@ -3,12 +3,15 @@ import numpy as np
 import pytest
 
 from jaco_hand_teleop.camera.hand_model import PALM_HALF_THICKNESS
-from jaco_hand_teleop.camera.hand_scene import HandPose, Scene, random_scene
+from jaco_hand_teleop.camera.hand_scene import HandPose, Scene, body_primitives, random_scene
 from jaco_hand_teleop.camera.intrinsics import KINECT_V1_DEPTH
 from jaco_hand_teleop.camera.kinect_noise import apply_kinect_noise
 from jaco_hand_teleop.camera.primitives import HAND_PARTS, Part
 from jaco_hand_teleop.camera import renderer
+from jaco_hand_teleop.camera.ray_casting import RayGrid, draw
 from jaco_hand_teleop.camera.renderer import render_scene
+from jaco_hand_teleop.camera.routine import routine_scene
+from jaco_hand_teleop.control.scripted_hand_routine import ScriptedHandConfig
 
 K = KINECT_V1_DEPTH
 EMPTY = dict(torso=False, head=False, furniture=False, forearm=False)
@@ -71,12 +74,25 @@ def test_random_scenes_render_with_valid_types():
         assert frame.truth.is_finite()
 
 
-def test_cached_room_and_body_region_give_the_full_frame_sensor_model():
-    # the renderer recomputes projector shadow and edge holes only where the body is; the sensor model run on
-    # the whole frame with the same random draws must give the same image
-    for seed in range(4):
-        scene = random_scene(np.random.default_rng(seed), p_absent=0.0)
+def _scenes_for_layer_check():
+    routine = ScriptedHandConfig(start=(0.0, 0.0, 0.7))
+    moving = [routine_scene(t, routine)[1] for t in (2.6, 2.7, 4.0, 11.0)]   # the person layer is reused
+    return moving + [random_scene(np.random.default_rng(seed), p_absent=0.0) for seed in range(3)]
+
+
+def test_cached_layers_give_the_whole_frame_render():
+    # the renderer casts in layers and recomputes shadow, edge holes and shading only where a layer changed the
+    # image: everything cast over the room at once and the sensor model run on the whole frame with the same
+    # random draws must give the same images
+    grid = RayGrid(K)
+    for seed, scene in enumerate(_scenes_for_layer_check()):
         frame = render_scene(scene, rng=np.random.default_rng(seed))
-        whole = apply_kinect_noise(frame.inverse_depth, K.fx, np.random.default_rng(seed))
-        np.testing.assert_array_equal(frame.depth_mm, whole)
-        np.testing.assert_array_equal(frame.rgb, renderer._shade(frame.inverse_depth, frame.labels, K.fx))
+        room = renderer._room(K, scene.room, scene.wall_distance, scene.floor_height, scene.side_wall_x,
+                              scene.furniture_boxes if scene.furniture else ())
+        inv, labels = room.inverse_depth.copy(), room.labels.copy()
+        for prim in body_primitives(scene):
+            draw(grid, prim, inv, labels)
+        np.testing.assert_array_equal(frame.inverse_depth, inv)
+        np.testing.assert_array_equal(frame.labels, labels)
+        np.testing.assert_array_equal(frame.depth_mm, apply_kinect_noise(inv, K.fx, np.random.default_rng(seed)))
+        np.testing.assert_array_equal(frame.rgb, renderer._shade(inv, labels, K.fx))

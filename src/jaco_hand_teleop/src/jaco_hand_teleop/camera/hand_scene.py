@@ -58,6 +58,8 @@ class Scene:
     torso_depth_offset: float = 0.40              # [m] palm centre to the torso's front, along z
     torso_lateral_offset: Tuple[float, float] = (0.18, 0.30)  # [m] torso centre minus palm centre, camera x/y
     body_position: Vec3 = (0.15, 0.30, 1.2)       # [m] torso front centre when there is no hand
+    body_anchor: Optional[Vec3] = None            # [m] palm position the torso is placed from (None: the hand's
+                                                  # own): set it to keep the body still while the hand moves
     head: bool = True
     furniture: bool = True
     furniture_boxes: Tuple[AxisBox, ...] = LIVING_ROOM_FURNITURE
@@ -67,36 +69,52 @@ class Scene:
     side_wall_x: float = 1.9                      # [m] side walls at x = +/- this
 
 
-def _torso_front(scene: Scene) -> np.ndarray:
-    if scene.hand is None:
-        return np.asarray(scene.body_position, float)
-    p = np.asarray(scene.hand.position, float)
-    return p + np.array([scene.torso_lateral_offset[0], scene.torso_lateral_offset[1], scene.torso_depth_offset])
+def torso_centre(scene: Scene) -> Tuple[float, float, float]:
+    """Centre of the torso ellipsoid [m] (camera frame)."""
+    if scene.body_anchor is not None:
+        front = np.asarray(scene.body_anchor, float)
+    elif scene.hand is not None:
+        front = np.asarray(scene.hand.position, float)
+    else:
+        return tuple(float(c) for c in np.asarray(scene.body_position, float) + (0.0, 0.0, TORSO_SEMI_AXES[2]))
+    offset = (scene.torso_lateral_offset[0], scene.torso_lateral_offset[1],
+              scene.torso_depth_offset + TORSO_SEMI_AXES[2])
+    return tuple(float(c) for c in front + offset)
+
+
+def person_primitives(centre: Tuple[float, float, float], torso: bool, head: bool) -> List:
+    """Torso (centred at ``centre`` [m]) and head primitives."""
+    prims = []
+    if torso:
+        prims.append(Ellipsoid(np.array(centre), np.eye(3), np.array(TORSO_SEMI_AXES), Part.TORSO))
+    if head:
+        head_centre = np.array(centre) + np.array([0.0, -HEAD_ABOVE_TORSO, 0.0])
+        prims.append(Ellipsoid(head_centre, np.eye(3), np.array(HEAD_SEMI_AXES), Part.HEAD))
+    return prims
+
+
+def limb_primitives(scene: Scene) -> List:
+    """The hand, forearm and upper arm primitives of ``scene`` (empty without a hand)."""
+    h = scene.hand
+    if h is None:
+        return []
+    prims = hand_primitives(h.position, h.orientation, h.openness)
+    if scene.forearm:
+        direction = np.asarray(scene.forearm_direction if scene.forearm_direction is not None
+                               else (0.0, 0.6, 0.8), float)
+        direction = direction / np.linalg.norm(direction)
+        wrist = wrist_point(h.position, h.orientation)
+        elbow = wrist + FOREARM_LENGTH * direction
+        prims.append(Capsule(wrist, elbow, FOREARM_RADIUS, Part.FOREARM))
+        if scene.torso:
+            shoulder = np.array(torso_centre(scene)) + np.array(SHOULDER_IN_TORSO)
+            prims.append(Capsule(elbow, shoulder, UPPER_ARM_RADIUS, Part.UPPER_ARM))
+    return prims
 
 
 def body_primitives(scene: Scene) -> List:
-    """The hand, arm, torso and head primitives of ``scene`` (the room is rendered separately)."""
-    prims = []
-    torso_centre = _torso_front(scene) + np.array([0.0, 0.0, TORSO_SEMI_AXES[2]])
-    if scene.hand is not None:
-        h = scene.hand
-        prims += hand_primitives(h.position, h.orientation, h.openness)
-        if scene.forearm:
-            direction = np.asarray(scene.forearm_direction if scene.forearm_direction is not None
-                                   else (0.0, 0.6, 0.8), float)
-            direction = direction / np.linalg.norm(direction)
-            wrist = wrist_point(h.position, h.orientation)
-            elbow = wrist + FOREARM_LENGTH * direction
-            prims.append(Capsule(wrist, elbow, FOREARM_RADIUS, Part.FOREARM))
-            if scene.torso:
-                prims.append(Capsule(elbow, torso_centre + np.array(SHOULDER_IN_TORSO), UPPER_ARM_RADIUS,
-                                     Part.UPPER_ARM))
-    if scene.torso:
-        prims.append(Ellipsoid(torso_centre, np.eye(3), np.array(TORSO_SEMI_AXES), Part.TORSO))
-    if scene.head:
-        head_centre = torso_centre + np.array([0.0, -HEAD_ABOVE_TORSO, 0.0])
-        prims.append(Ellipsoid(head_centre, np.eye(3), np.array(HEAD_SEMI_AXES), Part.HEAD))
-    return prims
+    """Every primitive of the person in ``scene``: hand, arm, torso and head (the room is rendered apart)."""
+    return limb_primitives(scene) + person_primitives(torso_centre(scene), scene.torso, scene.head)
 
 
 def _tilted(rng: np.random.Generator, max_angle_deg: float) -> Tuple[float, float, float, float]:

@@ -1,9 +1,10 @@
 """Render a Scene to a Kinect-like depth image [mm], an RGB image registered to it, and the hand's ground truth.
 
-The room (walls, floor, furniture) is cast, shaded and shadowed once per camera and room and cached; the body
-and hand primitives are cast over their projected bounding boxes only, and shading and projector shadows are
-recomputed only in the image region the body covers. A z-buffer of inverse depth [1/m] (0 = nothing) is used
-throughout: it is what the Kinect's disparity measures.
+Layers, each cached: the room (walls, floor, furniture: cast, shaded and shadowed once per camera and room), the
+person's torso and head over it (a person mostly stands still), then the hand and arm. Primitives are cast over
+their projected bounding boxes only; shading, projector shadow and edges are recomputed only in the image region
+a layer's primitives cover. While the scene stays the same (a still hand) only the sensor noise is drawn anew.
+A z-buffer of inverse depth [1/m] (0 = nothing) is used throughout: it is what the Kinect's disparity measures.
 """
 import functools
 from dataclasses import dataclass
@@ -12,7 +13,7 @@ from typing import Optional, Tuple
 import cv2
 import numpy as np
 
-from jaco_hand_teleop.camera.hand_scene import Scene, body_primitives
+from jaco_hand_teleop.camera.hand_scene import Scene, limb_primitives, person_primitives, torso_centre
 from jaco_hand_teleop.camera.intrinsics import KINECT_V1_DEPTH, CameraIntrinsics
 from jaco_hand_teleop.camera.kinect_noise import (BASELINE, KinectNoise, apply_kinect_noise, depth_edges,
                                                   min_from_right, projector_columns, shadowed)
@@ -112,15 +113,16 @@ def _room(intrinsics: CameraIntrinsics, room: bool, wall: float, floor: float, s
     return layer
 
 
-def _body_shadow(room: _RoomLayer, inv: np.ndarray, fx: float, rows: slice, cols: slice) -> np.ndarray:
-    """Projector shadow of the whole frame, recomputed only where the body in ``rows`` x ``cols`` changes it:
-    its own pixels and a band to its left as wide as the largest disparity it adds."""
-    shadow = room.shadow.copy()
+def _body_shadow(base, inv: np.ndarray, fx: float, rows: slice, cols: slice) -> np.ndarray:
+    """Projector shadow of the whole frame: ``base``'s (a layer) recomputed only where what was cast over it in
+    ``rows`` x ``cols`` changes it: those pixels and a band to their left as wide as the largest disparity there
+    (nearer surfaces only ever add shadow)."""
+    shadow = base.shadow.copy()
     width = inv.shape[1]
     reach = int(np.ceil(fx * BASELINE * float(inv[rows, cols].max()))) + 1
     left = max(0, cols.start - reach)
     proj_u = projector_columns(inv[rows, left:cols.stop], fx, left)
-    right = room.proj_min[rows, cols.stop] if cols.stop < width else None
+    right = base.proj_min[rows, cols.stop] if cols.stop < width else None
     shadow[rows, left:cols.stop] = shadowed(proj_u, min_from_right(proj_u, right))
     return shadow
 
@@ -136,8 +138,8 @@ def _inner(outer: Tuple[slice, slice], inner: Tuple[slice, slice]) -> Tuple[slic
 
 
 def _update_3x3(whole: np.ndarray, body: Optional[Tuple[slice, slice]], op) -> np.ndarray:
-    """``whole`` (a cached result of the 3x3 filter ``op`` over the room) with the pixels the body can change
-    (its region and a 1 px ring) recomputed; ``op`` runs on a 2 px margin so that ring sees full neighbourhoods."""
+    """``whole`` (a 3x3 filter ``op`` of a base layer) with the pixels that ``body`` (the region cast over the base
+    layer) can change, the region and a 1 px ring, recomputed; ``op`` runs on a 2 px margin so that ring sees full neighbourhoods."""
     if body is None:
         return whole
     out = whole.copy()
@@ -163,37 +165,100 @@ def _truth(scene: Scene, intrinsics: CameraIntrinsics, noise: KinectNoise) -> Ha
                            u=int(round(u)), v=int(round(v)))
 
 
+class _Geometry:
+    """A layer: ``base`` (the room, or a room with a person in it) with ``prims`` cast over it. Exact inverse
+    depth and labels (read-only), the region the primitives cover, and what the sensor model and the RGB image
+    derive from them, each computed once on first use, looking only at that region where it can."""
+
+    def __init__(self, base, prims, intrinsics: CameraIntrinsics):
+        grid = _ray_grid(intrinsics)
+        self.fx, self.base = intrinsics.fx, base
+        self.inverse_depth, self.labels = base.inverse_depth.copy(), base.labels.copy()
+        r0, r1, c0, c1 = intrinsics.height, 0, intrinsics.width, 0
+        for prim in prims:
+            win = draw(grid, prim, self.inverse_depth, self.labels)
+            if win is not None:
+                r0, r1 = min(r0, win[0].start), max(r1, win[0].stop)
+                c0, c1 = min(c0, win[1].start), max(c1, win[1].stop)
+        self.region = (slice(r0, r1), slice(c0, c1)) if r0 < r1 else None
+        self.inverse_depth.flags.writeable = False
+        self.labels.flags.writeable = False
+
+    @functools.cached_property
+    def shadow(self) -> np.ndarray:
+        if self.region is None:
+            return self.base.shadow
+        return _body_shadow(self.base, self.inverse_depth, self.fx, *self.region)
+
+    @functools.cached_property
+    def proj_min(self) -> np.ndarray:
+        """Running minimum of the projector column from the right [px] (for a layer on top of this one)."""
+        if self.region is None:
+            return self.base.proj_min
+        rows, stop = self.region[0], self.region[1].stop
+        proj_min = self.base.proj_min.copy()
+        right = self.base.proj_min[rows, stop] if stop < proj_min.shape[1] else None
+        proj_min[rows, :stop] = min_from_right(projector_columns(self.inverse_depth[rows, :stop], self.fx), right)
+        return proj_min
+
+    @functools.cached_property
+    def edges(self) -> np.ndarray:
+        """depth_edges with the default KinectNoise.edge_jump."""
+        return _update_3x3(self.base.edges, self.region,
+                           lambda win: depth_edges(self.inverse_depth[win], KinectNoise.edge_jump))
+
+    @functools.cached_property
+    def rgb(self) -> np.ndarray:
+        rgb = _update_3x3(self.base.rgb, self.region,
+                          lambda win: _shade(self.inverse_depth[win], self.labels[win], self.fx))
+        rgb.flags.writeable = False
+        return rgb
+
+
+@functools.lru_cache(maxsize=4)
+def _person(intrinsics: CameraIntrinsics, room_key: tuple, centre: Tuple[float, float, float], torso: bool,
+            head: bool) -> _Geometry:
+    """The room with the person's torso and head in it (cached: a person mostly stands still)."""
+    return _Geometry(_room(intrinsics, *room_key), person_primitives(centre, torso, head), intrinsics)
+
+
+def _frame_geometry(scene: Scene, intrinsics: CameraIntrinsics) -> _Geometry:
+    room_key = (scene.room, scene.wall_distance, scene.floor_height, scene.side_wall_x,
+                scene.furniture_boxes if scene.furniture else ())
+    person = _person(intrinsics, room_key, torso_centre(scene), scene.torso, scene.head)
+    return _Geometry(person, limb_primitives(scene), intrinsics)
+
+
+@functools.lru_cache(maxsize=2)
+def _cached_geometry(scene: Scene, intrinsics: CameraIntrinsics) -> _Geometry:
+    return _frame_geometry(scene, intrinsics)
+
+
+def _geometry(scene: Scene, intrinsics: CameraIntrinsics) -> _Geometry:
+    """The scene's geometry, reused while the scene stays the same (a still hand: only the noise changes)."""
+    try:
+        return _cached_geometry(scene, intrinsics)
+    except TypeError:   # a scene holding arrays instead of tuples is not hashable: render it afresh
+        return _frame_geometry(scene, intrinsics)
+
+
 def render_scene(scene: Scene, intrinsics: CameraIntrinsics = KINECT_V1_DEPTH,
                  rng: Optional[np.random.Generator] = None, noise: bool = True, with_rgb: bool = True,
                  noise_model: KinectNoise = KinectNoise()) -> RenderedFrame:
     """Render ``scene`` as the camera ``intrinsics`` sees it. ``noise`` applies the Kinect sensor model with
     ``rng`` (default: a fresh unseeded generator); without it depth_mm is the exact depth rounded to mm, still
-    limited to the sensor's range."""
-    grid = _ray_grid(intrinsics)
-    room = _room(intrinsics, scene.room, scene.wall_distance, scene.floor_height, scene.side_wall_x,
-                 scene.furniture_boxes if scene.furniture else ())
-    inv, labels = room.inverse_depth.copy(), room.labels.copy()
-    r0, r1, c0, c1 = intrinsics.height, 0, intrinsics.width, 0   # the region the body covers
-    for prim in body_primitives(scene):
-        win = draw(grid, prim, inv, labels)
-        if win is not None:
-            r0, r1 = min(r0, win[0].start), max(r1, win[0].stop)
-            c0, c1 = min(c0, win[1].start), max(c1, win[1].stop)
-    body = (slice(r0, r1), slice(c0, c1)) if r0 < r1 else None
+    limited to the sensor's range. The frame's rgb, inverse_depth and labels are read-only (shared while the
+    scene does not change); depth_mm is the caller's."""
+    geo = _geometry(scene, intrinsics)
+    inv = geo.inverse_depth
     if noise:
-        shadow = edges = None
-        if noise_model.projector_shadow:
-            shadow = room.shadow if body is None else _body_shadow(room, inv, intrinsics.fx, *body)
-        if noise_model.edge_hole_probability > 0 and noise_model.edge_jump == KinectNoise.edge_jump:
-            edges = _update_3x3(room.edges, body, lambda win: depth_edges(inv[win], noise_model.edge_jump))
+        shadow = geo.shadow if noise_model.projector_shadow else None
+        edges = geo.edges if noise_model.edge_jump == KinectNoise.edge_jump else None
         depth_mm = apply_kinect_noise(inv, intrinsics.fx, rng if rng is not None else np.random.default_rng(),
                                       noise_model, shadow, edges)
     else:
         in_range = (inv >= 1.0 / noise_model.max_range) & (inv <= 1.0 / noise_model.min_range)
         with np.errstate(divide="ignore"):
             depth_mm = np.where(in_range, np.rint(1000.0 / inv), 0).astype(np.uint16)
-    rgb = None
-    if with_rgb:
-        rgb = _update_3x3(room.rgb, body, lambda win: _shade(inv[win], labels[win], intrinsics.fx))
-    return RenderedFrame(depth_mm=depth_mm, rgb=rgb, truth=_truth(scene, intrinsics, noise_model),
-                         inverse_depth=inv, labels=labels)
+    return RenderedFrame(depth_mm=depth_mm, rgb=geo.rgb if with_rgb else None,
+                         truth=_truth(scene, intrinsics, noise_model), inverse_depth=inv, labels=geo.labels)

@@ -1,7 +1,8 @@
 """The demo's scripted routine as camera scenes: the scripted hand (control.scripted_hand_routine: absent, hold
 still to engage, moves along x, y, z, fist, open, leave) rendered as a person in the living room.
 
-While the routine has no hand the person is still there, arm lowered (a body alone must not look like a hand).
+The person stands still while the hand moves; while the routine has no hand the person is still there, arm
+lowered (a body alone must not look like a hand).
 """
 from dataclasses import replace
 from typing import Tuple
@@ -20,4 +21,4 @@ def routine_scene(t: float, routine: ScriptedHandConfig, base: Scene = Scene()) 
         return phase, replace(base, hand=None, body_position=body)
     hand = HandPose(position=tuple(float(c) for c in obs.position), orientation=FACING_CAMERA,
                     openness=1.0 if obs.is_open else 0.0)
-    return phase, replace(base, hand=hand)
+    return phase, replace(base, hand=hand, body_anchor=tuple(routine.start))   # the arm moves, the body stays
