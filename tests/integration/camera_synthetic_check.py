@@ -60,7 +60,11 @@ class SyntheticCamera(unittest.TestCase):
                 self.assertAlmostEqual(FX * truth.palm.position.x / truth.palm.position.z + CX, truth.u, delta=0.6)
                 checked += 1
         self.assertGreater(checked, 10, "too few frames with an open hand to check against the truth")
-        self.assertGreaterEqual(rate, 27.0, f"synthetic camera at {rate:.1f} Hz, want 30")
+        # the node keeps a 30 Hz schedule: the median frame interval is 33 ms; the mean rate may sag when the
+        # machine's cores are busy with other work (speed itself is measured in bench/bench_camera.py)
+        median_interval = float(np.median(np.diff(stamps)))
+        self.assertAlmostEqual(median_interval, 1.0 / 30.0, delta=0.004, msg="not a 30 Hz schedule")
+        self.assertGreaterEqual(rate, 20.0, f"synthetic camera at {rate:.1f} Hz, want 30")
 
 
 if __name__ == "__main__":
