@@ -7,9 +7,11 @@ and depth without noise; beside two baselines measured in the same run on the fi
 same ray casting without its speed-ups (every primitive cast over the whole frame, the room re-cast every frame,
 shadow and edge holes over the whole frame), and PyBullet's CPU renderer (ER_TINY_RENDERER) drawing the same
 primitives (depth and RGB, no noise; its ellipsoids as spheres)."""
+import time
+
+import cv2
 import numpy as np
 import pybullet
-from bench_kinematics import timed   # median and p99 [us] of fn over inputs (this script's folder is on sys.path)
 
 from jaco_hand_teleop.camera import renderer
 from jaco_hand_teleop.camera.hand_scene import body_primitives, random_scene
@@ -67,7 +69,20 @@ def pybullet_renderer():
     return render
 
 
+def timed(fn, items):
+    """Median and p99 of the wall time and the median CPU time of ``fn`` over ``items`` [ms]."""
+    wall, cpu = [], []
+    for item in items:
+        w0, c0 = time.perf_counter(), time.process_time()
+        fn(item)
+        wall.append(time.perf_counter() - w0)
+        cpu.append(time.process_time() - c0)
+    wall_ms, cpu_ms = 1e3 * np.array(wall), 1e3 * np.array(cpu)
+    return np.median(wall_ms), np.percentile(wall_ms, 99), np.median(cpu_ms)
+
+
 def main():
+    cv2.setNumThreads(1)                                         # one core, as the node gets on a busy machine
     rng = np.random.default_rng(0)
     scenes = [random_scene(rng) for _ in range(200)]
     renderer.render_scene(scenes[0], rng=rng)                    # fills the caches (as after a node's first frame)
@@ -82,10 +97,11 @@ def main():
         ("baseline: PyBullet ER_TINY_RENDERER", pybullet_renderer(), scenes[:20]),
     ]
     print(f"render time per 640x480 frame, {len(scenes)} random scenes (baselines: the first 20)")
-    print(f"{'':45s} {'median ms':>10s} {'p99 ms':>8s}")
+    print("(wall time, and CPU time: the machine may be shared; CPU time is what the render itself costs)")
+    print(f"{'':45s} {'median ms':>10s} {'p99 ms':>8s} {'CPU median ms':>14s}")
     for name, fn, items in rows:
-        med, p99 = timed(fn, items)
-        print(f"{name:45s} {med / 1e3:10.1f} {p99 / 1e3:8.1f}")
+        med, p99, cpu = timed(fn, items)
+        print(f"{name:45s} {med:10.1f} {p99:8.1f} {cpu:14.1f}")
 
 
 if __name__ == "__main__":

@@ -1,7 +1,8 @@
 """Render a Scene to a Kinect-like depth image [mm], an RGB image registered to it, and the hand's ground truth.
 
 Layers, each cached: the room (walls, floor, furniture: cast, shaded and shadowed once per camera and room), the
-person's torso and head over it (a person mostly stands still), then the hand and arm. Primitives are cast over
+person's torso and head over it when the body stands still (Scene.body_anchor, or no hand), then the hand and
+arm (or the whole person, when the body follows the hand). Primitives are cast over
 their projected bounding boxes only; shading, projector shadow and edges are recomputed only in the image region
 a layer's primitives cover. While the scene stays the same (a still hand) only the sensor noise is drawn anew.
 A z-buffer of inverse depth [1/m] (0 = nothing) is used throughout: it is what the Kinect's disparity measures.
@@ -13,7 +14,8 @@ from typing import Optional, Tuple
 import cv2
 import numpy as np
 
-from jaco_hand_teleop.camera.hand_scene import Scene, limb_primitives, person_primitives, torso_centre
+from jaco_hand_teleop.camera.hand_scene import (Scene, body_primitives, limb_primitives, person_primitives,
+                                                torso_centre)
 from jaco_hand_teleop.camera.intrinsics import KINECT_V1_DEPTH, CameraIntrinsics
 from jaco_hand_teleop.camera.kinect_noise import (BASELINE, KinectNoise, apply_kinect_noise, depth_edges,
                                                   min_from_right, projector_columns, shadowed)
@@ -225,6 +227,8 @@ def _person(intrinsics: CameraIntrinsics, room_key: tuple, centre: Tuple[float, 
 def _frame_geometry(scene: Scene, intrinsics: CameraIntrinsics) -> _Geometry:
     room_key = (scene.room, scene.wall_distance, scene.floor_height, scene.side_wall_x,
                 scene.furniture_boxes if scene.furniture else ())
+    if scene.hand is not None and scene.body_anchor is None:   # the body moves with the hand: one layer
+        return _Geometry(_room(intrinsics, *room_key), body_primitives(scene), intrinsics)
     person = _person(intrinsics, room_key, torso_centre(scene), scene.torso, scene.head)
     return _Geometry(person, limb_primitives(scene), intrinsics)
 
