@@ -116,6 +116,7 @@ class KinectV1:
             raise HardwareError(f"cannot start the Kinect's {kind} stream")
         return mode
 
+    # The callbacks copy the frame at once: fakenect hands out its file buffer and frees it on return.
     def _on_depth(self, _dev, data, timestamp) -> None:
         mode = self._depth_mode
         buf = (ctypes.c_uint16 * (mode.width * mode.height)).from_address(data)
