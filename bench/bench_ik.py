@@ -3,8 +3,8 @@
 the regulator's velocity IK as an iterative solver (jaco_hand_teleop.control.iterative_ik, default regulator
 settings, and with the singularity slow-down off), PyKDL's ChainIkSolverPos_NR_JL, and pybullet's
 calculateInverseKinematics. Targets: FK of random in-limit joint vectors; each solver starts from the same other
-random in-limit vector (pybullet: see pybullet_ik). Success: our FK of the answer within 1 mm and 0.01 rad of the target, answer within the
-joint limits. Usage: bench_ik.py [N=1000] [variant=j2n6s300]"""
+random in-limit vector (pybullet: see pybullet_ik). Success: our FK of the answer within 1 mm and 0.01 rad of
+the target, answer within the joint limits. Usage: bench_ik.py [N=1000] [variant=j2n6s300]"""
 import dataclasses
 import sys
 import time
