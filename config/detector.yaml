@@ -15,19 +15,19 @@ hand_detector:
   min_palm_radius: 0.02     # [m] inscribed palm radius limits of a hand
   max_palm_radius: 0.065    # [m]
   arm_prior: below          # below: the arm leaves the raised hand downwards in the image; none
-  thick_radius: 0.02        # [m] parts wider than this (radius) are palm or arm, never a finger
+  thick_radius: 0.03        # [m] parts wider than this (radius) are palm or arm, never a finger
   palm_search_radius: 0.09  # [m] the palm centre is looked for this far from the palm's top
   finger_width_ratio: 0.5   # [palm radii] thinner parts are fingers
   forearm_distance_ratio: 1.7  # [palm radii] thick parts farther than this are forearm
   hand_reach_ratio: 3.6     # [palm radii] the hand is looked at within this distance of the palm centre
-  open_reach: 0.115         # [m] reach beyond the palm centre above which the hand is open
+  open_reach: 0.105         # [m] reach beyond the palm centre above which the hand is open
   open_reach_scale: 0.01    # [m] reach margin that gives 73 % confidence
   # Calibrated on synthetic_camera scenes (seeds 7 and 8, not the benchmark's seed): the palm centre lies
   # behind the visible surface (half the palm thickness; a fist's curled fingers) and beyond the widest disc.
-  palm_offset_open: 0.0155  # [m] along the normal, open hand
-  palm_offset_closed: 0.011 # [m] along the normal, fist
-  palm_shift_open: 0.005    # [m] along the finger axis, open hand
-  palm_shift_closed: 0.024  # [m] along the finger axis, fist
+  palm_offset_open: 0.015  # [m] along the normal, open hand
+  palm_offset_closed: 0.015 # [m] along the normal, fist
+  palm_shift_open: 0.0054    # [m] along the finger axis, open hand
+  palm_shift_closed: -0.0066  # [m] along the finger axis, fist
   plane_rms_scale: 0.006    # [m] plane-fit residual at which orientation confidence halves
   track_window: 0.25        # [m] half-width of the search window around the predicted hand
   track_depth_window: 0.2   # [m] depth half-range of that window

@@ -14,6 +14,8 @@ from jaco_hand_teleop.detection.outline_distance import outline_distance
 MIN_PIXELS = 4           # [coarse px] smaller components are noise
 NEAR_PERCENTILE = 0.03   # share of a component's pixels allowed in front of its "nearest" depth
 BAND_SHRINK = (1.0, 0.5, 0.25)  # depth bands tried, as fractions of hand_depth_band
+GAP_KERNEL = np.ones((3, 3), np.uint8)
+MAX_HOLE = 0.0003         # [m^2] largest hole inside a hand that is filled (cuts between curled fingers)
 BORDER_PAD = 16          # [coarse px] how far a silhouette cut by the image border is taken to go on
 
 
@@ -54,24 +56,38 @@ def split_at_depth_jumps(depth: np.ndarray, jump_base: float, jump_per_m2: float
     return keep
 
 
-def palm_peak(dist: np.ndarray, metres_per_px: float, cfg: DetectorConfig) -> Tuple[int, int]:
-    """(row, col) of the palm's inscribed-disc centre in the outline distance ``dist`` [px] of a hand + arm.
+def palm_peak(radius: np.ndarray, metres_per_px: np.ndarray, cfg: DetectorConfig) -> Tuple[int, int]:
+    """(row, col) of the palm's inscribed-disc centre, given each pixel's inscribed ``radius`` [m] in the
+    silhouette of a hand + arm and the size ``metres_per_px`` [m] of each pixel (0 outside).
 
-    With ``cfg.arm_prior`` "below" (the hand is raised: the arm leaves it downwards in the image) it is the
-    widest point within ``cfg.palm_search_radius`` of the topmost part thicker than ``cfg.thick_radius``
-    (fingers are thinner, so that is the top of the palm or fist, never the arm); with "none", the widest point of the whole object, which the thicker upper arm can win."""
+    Radii are compared in metres, not pixels, so that a forearm pointing at the camera does not win by being
+    nearer. With ``cfg.arm_prior`` "below" (the hand is raised: the arm leaves it downwards in the image) it is
+    the widest point within ``cfg.palm_search_radius`` of the topmost part thicker than ``cfg.thick_radius``
+    (fingers are thinner, so that is the top of the palm or fist, never the arm); with "none", the widest point
+    of the whole object, which the thicker upper arm can win."""
     if cfg.arm_prior == "below":
-        thick_rows = np.nonzero((dist * metres_per_px >= cfg.thick_radius).any(axis=1))[0]
+        thick_rows = np.nonzero((radius >= cfg.thick_radius).any(axis=1))[0]
         if thick_rows.size:
             top = int(thick_rows[0])
-            top_col = int(np.argmax(dist[top]))
-            reach = cfg.palm_search_radius / metres_per_px
-            rows, cols = np.ogrid[:dist.shape[0], :dist.shape[1]]
+            top_col = int(np.argmax(radius[top]))
+            reach = cfg.palm_search_radius / metres_per_px[top, top_col]
+            rows, cols = np.ogrid[:radius.shape[0], :radius.shape[1]]
             near_top = (rows - top) ** 2 + (cols - top_col) ** 2 <= reach * reach
-            flat = int(np.argmax(np.where(near_top, dist, 0)))
-            return divmod(flat, dist.shape[1])
-    flat = int(np.argmax(dist))
-    return divmod(flat, dist.shape[1])
+            flat = int(np.argmax(np.where(near_top, radius, 0)))
+            return divmod(flat, radius.shape[1])
+    flat = int(np.argmax(radius))
+    return divmod(flat, radius.shape[1])
+
+
+def fill_gaps(mask: np.ndarray, max_pixels: float) -> np.ndarray:
+    """``mask`` with its enclosed holes of at most ``max_pixels`` [px] filled (bool): the cuts and missing
+    readings that depth jumps inside an object (curled fingers, a thumb over the fist) leave. Gaps between
+    fingers are open to the outside and the room seen between arm and body is larger: both stay open."""
+    outside = cv2.copyMakeBorder((~mask).view(np.uint8), 1, 1, 1, 1, cv2.BORDER_CONSTANT, value=1)
+    count, labels, stats, _ = cv2.connectedComponentsWithStats(outside, connectivity=4)
+    small = stats[:, cv2.CC_STAT_AREA] <= max_pixels
+    small[labels[0, 0]] = False
+    return mask | small[labels[1:-1, 1:-1]]
 
 
 class _Evaluator:
@@ -133,10 +149,12 @@ class _Evaluator:
                    box[3] + wc0 == self.shape[1])
         if self.free_outline(box, sub) < self.cfg.min_free_outline:
             return []
-        dist = outline_distance(sub, touches, BORDER_PAD)
-        z_centre = float(np.median(z))
-        row, col = palm_peak(dist, self.length_scale * z_centre, self.cfg)
-        radius = float(dist[row, col]) * self.length_scale * z_centre
+        closed = fill_gaps(sub, MAX_HOLE / (self.length_scale * float(np.median(z))) ** 2)
+        dist = outline_distance(closed, touches, BORDER_PAD)
+        metres_per_px = np.where(closed, cv2.dilate(np.where(sub, depth, 0), GAP_KERNEL), 0) * np.float32(self.length_scale)
+        radius_m = dist * metres_per_px
+        row, col = palm_peak(radius_m, metres_per_px, self.cfg)
+        radius = float(radius_m[row, col])
         if not self.cfg.min_palm_radius <= radius <= self.cfg.max_palm_radius:
             return []
         full_box = (box[0] + wr0, box[1] + wc0, box[2] + wr0, box[3] + wc0)

@@ -28,7 +28,7 @@ class DetectorConfig:
     max_palm_radius: float = param(0.065, unit="m", low=0.01, doc="largest inscribed palm radius of a hand")
     arm_prior: str = param("below", choices=("below", "none"),
                            doc="below: the arm leaves the raised hand downwards in the image; none: no prior")
-    thick_radius: float = param(0.02, unit="m", low=0.005, high=0.1,
+    thick_radius: float = param(0.03, unit="m", low=0.005, high=0.1,
                                 doc="parts with a larger inscribed radius are palm or arm, never a finger")
     palm_search_radius: float = param(0.09, unit="m", low=0.01, high=0.5,
                                       doc="the palm centre is looked for this far from the palm's top")
@@ -38,17 +38,17 @@ class DetectorConfig:
                                           doc="thick parts farther than this many palm radii are forearm")
     hand_reach_ratio: float = param(3.6, low=1.5, high=8.0,
                                     doc="fingers are looked for within this many palm radii of the centre")
-    open_reach: float = param(0.115, unit="m", low=0.0, high=0.5,
+    open_reach: float = param(0.105, unit="m", low=0.0, high=0.5,
                               doc="hand reaching farther than this beyond the palm centre is open")
     open_reach_scale: float = param(0.01, unit="m", low=0.0001, high=0.2,
                                     doc="reach distance from the threshold that gives 73 % confidence")
-    palm_offset_open: float = param(0.0155, unit="m", low=-0.1, high=0.1,
+    palm_offset_open: float = param(0.015, unit="m", low=-0.1, high=0.1,
                                     doc="palm centre behind the visible surface along the normal, open hand")
-    palm_offset_closed: float = param(0.011, unit="m", low=-0.1, high=0.1,
+    palm_offset_closed: float = param(0.015, unit="m", low=-0.1, high=0.1,
                                       doc="palm centre behind the visible surface along the normal, fist")
-    palm_shift_open: float = param(0.005, unit="m", low=-0.1, high=0.1,
+    palm_shift_open: float = param(0.0054, unit="m", low=-0.1, high=0.1,
                                    doc="palm centre beyond the inscribed disc's centre towards the fingers, open")
-    palm_shift_closed: float = param(0.024, unit="m", low=-0.1, high=0.1,
+    palm_shift_closed: float = param(-0.0066, unit="m", low=-0.1, high=0.1,
                                      doc="palm centre beyond the inscribed disc's centre towards the fingers, fist")
     plane_rms_scale: float = param(0.006, unit="m", low=0.0001, high=0.1,
                                    doc="palm plane fit residual at which orientation confidence halves")

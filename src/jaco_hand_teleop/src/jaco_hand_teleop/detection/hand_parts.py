@@ -5,7 +5,7 @@ from typing import Optional, Tuple
 import cv2
 import numpy as np
 
-from jaco_hand_teleop.detection.candidate_segmentation import HandCandidate
+from jaco_hand_teleop.detection.candidate_segmentation import MAX_HOLE, HandCandidate, fill_gaps
 from jaco_hand_teleop.detection.depth_image import DepthImage
 from jaco_hand_teleop.detection.detector_config import DetectorConfig
 from jaco_hand_teleop.detection.outline_distance import outline_distance
@@ -63,19 +63,23 @@ def extract_hand_parts(image: DepthImage, candidate: HandCandidate, cfg: Detecto
     mask = _full_resolution_mask(image, candidate, crop, depth, cfg)
     if not mask.any():
         return None
+    mask = fill_gaps(mask, MAX_HOLE * (radius / candidate.palm_radius) ** 2)
     open_sides = (crop[0] == 0 and mask[0].any(), crop[1] == 0 and mask[:, 0].any(),
                   crop[2] == height and mask[-1].any(), crop[3] == width and mask[:, -1].any())
     distance = outline_distance(mask, open_sides, BORDER_PAD)
     grid_r, grid_c = np.ogrid[:mask.shape[0], :mask.shape[1]]
     near_coarse = (grid_r - (row - crop[0])) ** 2 + (grid_c - (col - crop[1])) ** 2 <= (0.5 * radius + s) ** 2
-    peak = np.where(near_coarse, distance, 0)
-    radius = float(peak.max())
+    peak = np.where(near_coarse & mask, distance * depth, 0)  # [px * m]: compared in metres, not pixels
+    best = float(peak.max())
+    if best <= 0:
+        return None
+    rows, cols = np.nonzero(peak >= CENTRE_RIDGE * best)
+    centre = (float(rows.mean()), float(cols.mean()))
+    radius = float(distance[int(round(centre[0])), int(round(centre[1]))])
     if radius <= 0:
         return None
-    rows, cols = np.nonzero(peak >= CENTRE_RIDGE * radius)
-    centre = (float(rows.mean()), float(cols.mean()))
     radial = np.sqrt((grid_r - centre[0]) ** 2 + (grid_c - centre[1]) ** 2).astype(np.float32) / radius
-    surface = depth[(radial <= SURFACE_DISC) & mask]
+    surface = depth[(radial <= SURFACE_DISC) & mask & (depth > 0)]
     if surface.size == 0:
         return None
     core = (distance > cfg.finger_width_ratio * radius).view(np.uint8)
