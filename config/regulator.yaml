@@ -50,8 +50,8 @@ regulator:
   orientation_length: 0.2        # [m] a rad/s of tool rotation weighs like this many m/s
   ik_regularization: 0.001       # [m/s] always-on damping
   damping_max: 0.05              # [m/s] damping when moving towards a singularity at singular_stop
-  singular_slow: 0.04            # [0..1] inverse condition number where motion towards a singularity slows
-  singular_stop: 0.01            # [0..1] ... and where it stops
+  singular_slow: 0.025           # [0..1] inverse condition number where motion towards a singularity slows
+  singular_stop: 0.005           # [0..1] ... and where it stops
   null_space_gain: 0.3           # [rad/s] joint centring speed for redundant arms
   # --- outputs
   status_rate_hz: 2.0            # [Hz] status is published on every change and at least at this rate

@@ -6,9 +6,8 @@ import sys
 
 import numpy as np
 
-from control_arms import ARM_3DOF_URDF, JACO_HOME, arm_3dof_chain, jaco_chain
+from control_arms import ARM_3DOF_URDF, IK_SETTINGS, JACO_HOME, arm_3dof_chain, jaco_chain
 from jaco_hand_teleop.control.iterative_ik import solve_pose_iteratively
-from jaco_hand_teleop.control.velocity_ik import VelocityIkSettings
 
 CHECK_ARM = os.path.join(os.path.dirname(__file__), "..", "..", "src", "jaco_hand_teleop", "scripts", "check_arm")
 
@@ -16,7 +15,7 @@ CHECK_ARM = os.path.join(os.path.dirname(__file__), "..", "..", "src", "jaco_han
 def test_reaches_a_nearby_pose_within_tolerance():
     jaco = jaco_chain()
     goal_q = JACO_HOME + np.array([0.2, -0.15, 0.1, 0.3, -0.2, 0.25])
-    r = solve_pose_iteratively(jaco, jaco.fk(goal_q), JACO_HOME, VelocityIkSettings())
+    r = solve_pose_iteratively(jaco, jaco.fk(goal_q), JACO_HOME, IK_SETTINGS)
     assert r.converged and r.position_error <= 1e-3 and r.orientation_error <= 0.01
     fk = jaco.fk(r.q)
     assert np.linalg.norm(fk[:3, 3] - jaco.fk(goal_q)[:3, 3]) <= 1e-3
@@ -26,7 +25,7 @@ def test_three_dof_solves_position_only():
     arm = arm_3dof_chain()
     target = arm.fk(np.array([0.5, 0.4, 1.0]))
     target[:3, :3] = np.eye(3)                      # an orientation it cannot reach: ignored for 3 DOF
-    r = solve_pose_iteratively(arm, target, np.array([0.0, 0.2, 0.6]), VelocityIkSettings())
+    r = solve_pose_iteratively(arm, target, np.array([0.0, 0.2, 0.6]), IK_SETTINGS)
     assert r.converged and np.linalg.norm(arm.fk(r.q)[:3, 3] - target[:3, 3]) <= 1e-3
 
 

@@ -3,11 +3,10 @@ import numpy as np
 import pytest
 from scipy.optimize import minimize_scalar
 
-from control_arms import JACO_HOME, arm_3dof_chain, arm_7dof_chain, jaco_chain
-from jaco_hand_teleop.control.velocity_ik import (VelocityIkSettings, inverse_condition, solve_velocity_ik,
-                                                  task_jacobian)
+from control_arms import IK_SETTINGS, JACO_HOME, arm_3dof_chain, arm_7dof_chain, jaco_chain
+from jaco_hand_teleop.control.velocity_ik import inverse_condition, solve_velocity_ik, task_jacobian
 
-SETTINGS = VelocityIkSettings()
+SETTINGS = IK_SETTINGS
 
 
 @pytest.fixture(scope="module")

@@ -61,8 +61,8 @@ class RegulatorConfig:
     orientation_length: float = param(0.2, unit="m", low=0.0, high=2.0, low_open=True)
     ik_regularization: float = param(1e-3, unit="m/s", low=0.0, high=1.0)
     damping_max: float = param(0.05, unit="m/s", low=0.0, high=1.0)
-    singular_slow: float = param(0.04, unit="1", low=0.0, high=1.0, low_open=True)
-    singular_stop: float = param(0.01, unit="1", low=0.0, high=1.0)
+    singular_slow: float = param(0.025, unit="1", low=0.0, high=1.0, low_open=True)
+    singular_stop: float = param(0.005, unit="1", low=0.0, high=1.0)
     null_space_gain: float = param(0.3, unit="rad/s", low=0.0, high=5.0)
     # outputs
     status_rate_hz: float = param(2.0, unit="Hz", low=0.1, high=100.0)

@@ -21,15 +21,15 @@ from jaco_hand_teleop.control.motion_limits import outward_at_margin, scale_to_v
 
 @dataclass(frozen=True)
 class VelocityIkSettings:
-    """Tuning of :func:`solve_velocity_ik` (the regulator fills it from its config)."""
+    """Tuning of :func:`solve_velocity_ik`; values come from RegulatorConfig.ik_settings() (declared there once)."""
 
-    orientation_length: float = 0.2   # [m] a rad/s of tool rotation weighs as much as this many m/s
-    regularization: float = 1e-3      # [m/s per rad/s] always-on damping that keeps the solve finite
-    damping_max: float = 0.05         # [m/s per rad/s] damping at singular_stop when moving towards a singularity
-    singular_slow: float = 0.04       # [1] inverse condition number below which motion towards it slows
-    singular_stop: float = 0.01       # [1] inverse condition number at which motion towards it stops
-    joint_limit_margin: float = 0.05  # [rad | m]
-    null_space_gain: float = 0.3      # [rad/s] joint centring speed at a limit (redundant arms only)
+    orientation_length: float         # [m] a rad/s of tool rotation weighs as much as this many m/s
+    regularization: float             # [m/s] always-on damping that keeps the solve finite
+    damping_max: float                # [m/s] damping at singular_stop when moving towards a singularity
+    singular_slow: float              # [1] inverse condition number below which motion towards it slows
+    singular_stop: float              # [1] inverse condition number at which motion towards it stops
+    joint_limit_margin: float         # [rad | m]
+    null_space_gain: float            # [rad/s] joint centring speed at a limit (redundant arms only)
     probe_step: float = 1e-3          # [rad] joint-space step of the direction probe
 
 
