@@ -8,6 +8,7 @@ hand_detector:
   coarse_step: 4            # [px] sub-sampling of the coarse search image
   jump_base: 0.02           # [m] depth step that separates two objects
   jump_per_m2: 0.01         # [1/m] growth of that step with depth squared
+  max_hand_distance: 2.0   # [m] the user's hand is nearer than this (farther objects are background)
   min_hand_area: 0.003      # [m^2] smallest visible hand (+ forearm)
   max_hand_area: 0.06       # [m^2] larger objects are cut to a depth band behind their nearest point
   hand_depth_band: 0.2      # [m] that band

@@ -78,10 +78,20 @@ def test_no_false_hand_on_the_room_or_the_body_alone(scene):
     assert not det.observation.present
 
 
-@pytest.mark.xfail(strict=True, reason="known false positive: a floor patch cut by the image corner passes as a hand")
+@pytest.mark.xfail(strict=True, reason="known false positive: the low table's corner cut by the image corner "
+                                       "passes as a hand (the floor patch there is now beyond max_hand_distance)")
 def test_hand_nearer_than_the_sensor_minimum_is_not_reported():
     truth, det = _detect(Scene(hand=HandPose((0.0, 0.0, 0.3), openness=1.0)))
     assert not truth.present and not det.observation.present
+
+
+def test_hand_beyond_the_working_distance_is_background():
+    scene = Scene(hand=HandPose((0.0, 0.0, 1.5), openness=1.0), torso_depth_offset=0.3)
+    truth, near_limit = _detect(scene, detector=HandDetector(CAM, DetectorConfig(max_hand_distance=1.3)))
+    _, far_limit = _detect(scene, detector=HandDetector(CAM, DetectorConfig(max_hand_distance=2.0)))
+    assert truth.present and not near_limit.observation.present
+    assert far_limit.observation.present
+    assert np.linalg.norm(far_limit.observation.position - truth.position) < 0.03
 
 
 def test_hand_partly_out_of_frame_is_still_found():

@@ -134,6 +134,8 @@ class _Evaluator:
             return []
         k = int(NEAR_PERCENTILE * (z.size - 1))
         near = float(np.partition(z, k)[k])
+        if near > self.cfg.max_hand_distance:
+            return []
         if area > self.cfg.max_hand_area:
             if not split:
                 return []

@@ -17,6 +17,8 @@ class DetectorConfig:
                              doc="depth step between neighbouring coarse pixels that separates two objects")
     jump_per_m2: float = param(0.01, unit="1/m", low=0.0, high=0.5,
                                doc="growth of that step with depth squared (the Kinect's quantisation)")
+    max_hand_distance: float = param(2.0, unit="m", low=0.5, high=10.0,
+                                     doc="the user's hand is nearer than this (farther objects are background)")
     min_hand_area: float = param(0.003, unit="m^2", low=0.0, doc="smallest visible hand (+forearm) area")
     max_hand_area: float = param(0.06, unit="m^2", low=0.001,
                                  doc="larger components are cut to a depth band from their nearest point")
