@@ -22,8 +22,8 @@ def debug_image(depth: np.ndarray, detection: Detection, intrinsics: CameraIntri
     image[hole] = (0, 0, 60)
     parts, obs = detection.parts, detection.observation
     if parts is not None and obs.present:
-        r0, c0 = parts.origin
-        view = image[r0:r0 + parts.mask.shape[0], c0:c0 + parts.mask.shape[1]]
+        (r0, c0), k = parts.origin, parts.step
+        view = image[r0:r0 + k * parts.mask.shape[0]:k, c0:c0 + k * parts.mask.shape[1]:k]
         for select, tint in ((parts.mask, HAND_TINT), (parts.fingers, FINGER_TINT), (parts.forearm, FOREARM_TINT)):
             view[select] = (view[select] // 2 + tint // 2)
         cv2.circle(image, (obs.u, obs.v), int(parts.palm_radius), (255, 255, 0), 1)

@@ -10,65 +10,77 @@ from jaco_hand_teleop.detection.depth_image import DepthImage
 from jaco_hand_teleop.detection.detector_config import DetectorConfig
 from jaco_hand_teleop.detection.outline_distance import outline_distance
 
-BORDER_PAD = 64        # [px] how far a silhouette cut by the image border is taken to go on
+BORDER_PAD = 64        # [image px] how far a silhouette cut by the image border is taken to go on
 CENTRE_RIDGE = 0.95    # pixels within this fraction of the largest palm radius average into the centre
 SURFACE_DISC = 0.5     # [palm radii] disc whose median depth is the palm surface depth
+PALM_SAMPLES = 12      # [crop px] the crop is sampled so that the palm radius spans at least this many pixels
 
 
 @dataclass(frozen=True)
 class HandParts:
-    """The hand in a full-resolution crop of the depth image; pixel coordinates are (row, col) in the crop."""
+    """The hand in a crop of the depth image, sampled every ``step`` image pixels (1 = full resolution);
+    pixel coordinates are (row, col) in the crop unless said otherwise."""
 
-    origin: Tuple[int, int]   # (row, col) [px] of the crop's corner in the image
+    origin: Tuple[int, int]   # (row, col) [image px] of the crop's corner in the image
+    step: int                 # [image px] between neighbouring crop pixels
     depth: np.ndarray         # float32 [m], 0 = no reading
     mask: np.ndarray          # bool: the hand (and any visible forearm)
-    distance: np.ndarray      # float32 [px] to the outline
-    centre: Tuple[float, float]  # (row, col) [px] palm centre: centre of the largest inscribed disc
-    palm_radius: float        # [px] radius of that disc
+    distance: np.ndarray      # float32 [crop px] to the outline
+    centre: Tuple[float, float]  # (row, col) [crop px] palm centre: centre of the largest inscribed disc
+    palm_radius: float        # [image px] radius of that disc
     surface_depth: float      # [m] depth of the palm surface at the centre
     fingers: np.ndarray       # bool: parts thinner than finger_width_ratio * palm_radius near the palm
     forearm: np.ndarray       # bool: thick parts farther than forearm_distance_ratio * palm_radius
     radial: np.ndarray        # float32 [palm radii] distance of each pixel from the centre
 
+    def image_pixels(self, rows, cols):
+        """(u, v) [image px] of crop pixels (``rows``, ``cols``) [crop px]."""
+        return self.origin[1] + self.step * cols, self.origin[0] + self.step * rows
 
-def _full_resolution_mask(image: DepthImage, candidate: HandCandidate, crop: Tuple[int, int, int, int],
-                          depth: np.ndarray, cfg: DetectorConfig) -> np.ndarray:
-    """Full-resolution pixels of the candidate: near a coarse candidate pixel and at a depth like its."""
+
+def _candidate_mask(image: DepthImage, candidate: HandCandidate, crop: Tuple[int, int, int, int], step: int,
+                    depth: np.ndarray, cfg: DetectorConfig) -> np.ndarray:
+    """Crop pixels of the candidate (sampled every ``step`` image px from the corner of the image ``crop``):
+    near a coarse candidate pixel and at a depth like its."""
     s = image.step
-    b0, b1, b2, b3 = (v * s for v in candidate.box)
-    coarse = np.where(candidate.mask, image.coarse[candidate.box[0]:candidate.box[2],
-                                                   candidate.box[1]:candidate.box[3]], 0).astype(np.float32)
-    up = cv2.resize(coarse, (b3 - b1, b2 - b0), interpolation=cv2.INTER_NEAREST)
-    reference = np.zeros_like(depth)
-    r_lo, r_hi, c_lo, c_hi = max(crop[0], b0), min(crop[2], b2), max(crop[1], b1), min(crop[3], b3)
-    reference[r_lo - crop[0]:r_hi - crop[0], c_lo - crop[1]:c_hi - crop[1]] = up[r_lo - b0:r_hi - b0,
-                                                                                 c_lo - b1:c_hi - b1]
-    kernel = np.ones((2 * s + 1, 2 * s + 1), np.uint8)
-    reference = cv2.dilate(reference, kernel, anchor=(s, s))  # grey dilation: the farthest neighbour's depth
+    box = candidate.box
+    coarse = np.where(candidate.mask, image.coarse[box[0]:box[2], box[1]:box[3]], 0).astype(np.float32)
+    coarse = np.pad(coarse, 1)  # row/col 0 and -1: outside the candidate
+    rows = (crop[0] + step * np.arange(depth.shape[0])) // s - box[0] + 1
+    cols = (crop[1] + step * np.arange(depth.shape[1])) // s - box[1] + 1
+    reference = coarse[np.clip(rows, 0, coarse.shape[0] - 1)[:, None], np.clip(cols, 0, coarse.shape[1] - 1)]
+    reach = -(-s // step)  # one coarse pixel [crop px], rounded up
+    kernel = np.ones((2 * reach + 1, 2 * reach + 1), np.uint8)
+    reference = cv2.dilate(reference, kernel)  # grey dilation: the farthest neighbour's depth
     tolerance = cfg.jump_base + cfg.jump_per_m2 * reference * reference
     return (depth > 0) & (reference > 0) & (np.abs(depth - reference) <= tolerance)
 
 
 def extract_hand_parts(image: DepthImage, candidate: HandCandidate, cfg: DetectorConfig) -> Optional[HandParts]:
-    """The candidate's :class:`HandParts`, or None when nothing of it is left at full resolution."""
+    """The candidate's :class:`HandParts`, or None when nothing of it is left in the crop. The crop is sampled
+    every 1..coarse step image pixels, so that the palm radius spans about PALM_SAMPLES crop pixels."""
     s = image.step
     height, width = image.depth_mm.shape
     radius = candidate.radius_px * s
+    step = int(np.clip(radius // PALM_SAMPLES, 1, s))
     half = int(cfg.hand_reach_ratio * radius) + 2 * s
     row, col = candidate.centre[0] * s, candidate.centre[1] * s
     crop = (max(candidate.box[0] * s - s, row - half, 0), max(candidate.box[1] * s - s, col - half, 0),
             min(candidate.box[2] * s + s, row + half, height), min(candidate.box[3] * s + s, col + half, width))
-    depth = image.depth_mm[crop[0]:crop[2], crop[1]:crop[3]].astype(np.float32) * np.float32(0.001)
+    depth = image.depth_mm[crop[0]:crop[2]:step, crop[1]:crop[3]:step].astype(np.float32) * np.float32(0.001)
     depth[(depth < cfg.min_range) | (depth > cfg.max_range)] = 0.0
-    mask = _full_resolution_mask(image, candidate, crop, depth, cfg)
+    mask = _candidate_mask(image, candidate, crop, step, depth, cfg)
     if not mask.any():
         return None
+    radius /= step
     mask = fill_gaps(mask, MAX_HOLE * (radius / candidate.palm_radius) ** 2)
+    last_row, last_col = crop[0] + step * (mask.shape[0] - 1), crop[1] + step * (mask.shape[1] - 1)
     open_sides = (crop[0] == 0 and mask[0].any(), crop[1] == 0 and mask[:, 0].any(),
-                  crop[2] == height and mask[-1].any(), crop[3] == width and mask[:, -1].any())
-    distance = outline_distance(mask, open_sides, BORDER_PAD)
+                  last_row + step >= height and mask[-1].any(), last_col + step >= width and mask[:, -1].any())
+    distance = outline_distance(mask, open_sides, BORDER_PAD // step)
     grid_r, grid_c = np.ogrid[:mask.shape[0], :mask.shape[1]]
-    near_coarse = (grid_r - (row - crop[0])) ** 2 + (grid_c - (col - crop[1])) ** 2 <= (0.5 * radius + s) ** 2
+    near_coarse = ((grid_r - (row - crop[0]) / step) ** 2 + (grid_c - (col - crop[1]) / step) ** 2
+                   <= (0.5 * radius + s / step) ** 2)
     peak = np.where(near_coarse & mask, distance * depth, 0)  # [px * m]: compared in metres, not pixels
     best = float(peak.max())
     if best <= 0:
@@ -86,6 +98,6 @@ def extract_hand_parts(image: DepthImage, candidate: HandCandidate, cfg: Detecto
     opened = mask & (cv2.distanceTransform(1 - core, cv2.DIST_L2, 3) <= cfg.finger_width_ratio * radius)
     fingers = mask & ~opened & (radial <= cfg.hand_reach_ratio)
     forearm = opened & (radial > cfg.forearm_distance_ratio)
-    return HandParts(origin=(crop[0], crop[1]), depth=depth, mask=mask, distance=distance, centre=centre,
-                     palm_radius=radius, surface_depth=float(np.median(surface)), fingers=fingers,
+    return HandParts(origin=(crop[0], crop[1]), step=step, depth=depth, mask=mask, distance=distance,
+                     centre=centre, palm_radius=radius * step, surface_depth=float(np.median(surface)), fingers=fingers,
                      forearm=forearm, radial=radial)

@@ -34,13 +34,12 @@ def hand_points(parts: HandParts, select: np.ndarray, intrinsics: CameraIntrinsi
     rows, cols = np.nonzero(select & (parts.depth > 0))
     stride = max(1, rows.size // limit)
     rows, cols = rows[::stride], cols[::stride]
-    return intrinsics.back_project(cols + parts.origin[1], rows + parts.origin[0], parts.depth[rows, cols])
+    return intrinsics.back_project(*parts.image_pixels(rows, cols), parts.depth[rows, cols])
 
 
 def estimate_palm_pose(parts: HandParts, intrinsics: CameraIntrinsics, cfg: DetectorConfig) -> PalmPose:
     """The palm's surface point and orientation seen by the camera ``intrinsics``."""
-    u = parts.centre[1] + parts.origin[1]
-    v = parts.centre[0] + parts.origin[0]
+    u, v = parts.image_pixels(parts.centre[0], parts.centre[1])
     surface_point = intrinsics.back_project(u, v, parts.surface_depth)
     disc = hand_points(parts, (parts.radial <= PLANE_DISC) & parts.mask, intrinsics, MAX_FIT_POINTS)
     normal = np.array([0.0, 0.0, -1.0])
