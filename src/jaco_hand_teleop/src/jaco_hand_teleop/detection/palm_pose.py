@@ -11,7 +11,7 @@ from jaco_hand_teleop.detection.hand_parts import HandParts
 
 PLANE_DISC = 0.8          # [palm radii] disc of points used for the plane fit
 MAX_FIT_POINTS = 600      # the plane fit sub-samples to about this many points
-MIN_DIRECTION_PIXELS = 20  # fewer forearm / finger pixels than this give no direction cue
+MIN_DIRECTION_PIXELS = 20  # [image px] smaller forearm / finger areas give no direction cue
 DIRECTION_TRUST = {"forearm": 1.0, "fingers": 0.6, "none": 0.0}  # how far each x-axis cue is trusted
 
 
@@ -51,7 +51,7 @@ def estimate_palm_pose(parts: HandParts, intrinsics: CameraIntrinsics, cfg: Dete
         rms = float(singular[2] / np.sqrt(disc.shape[0]))
     cue, direction = "none", np.array([0.0, -1.0, 0.0])
     for name, select, sign in (("forearm", parts.forearm, -1.0), ("fingers", parts.fingers, 1.0)):
-        if np.count_nonzero(select) >= MIN_DIRECTION_PIXELS:
+        if np.count_nonzero(select) * parts.step ** 2 >= MIN_DIRECTION_PIXELS:
             cue = name
             direction = sign * (hand_points(parts, select, intrinsics, MAX_FIT_POINTS).mean(axis=0) - surface_point)
             break
