@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""rostest node: with the scripted hand and a joint integrator, the tool follows the hand (tracking mode):
+"""rostest node: with the scripted hand and a joint integrator or the simulation, the tool follows the hand:
 tool displacement vs. the palm displacement mapped by hand-derived default camera axes and the 0.5 scale."""
 import sys
 import unittest
