@@ -2,10 +2,9 @@
 
     python3 bench/calibrate_detector.py [--seeds 7 8] [--frames 500]
 
-For every frame where the detector finds the hand it measures the true palm centre relative to the detected palm
-surface point in the detected palm frame (along the normal, along the finger axis) and the hand's reach; it prints
-the median offsets of open hands and fists and the reach threshold that best separates them, as YAML lines for
-config/detector.yaml. The benchmark (bench_detector.py) uses seed 2026, which this tool refuses."""
+For every frame where the detector finds the hand it measures how far the true palm centre lies behind the mean
+visible point of the detected palm disc along the viewing ray, and the hand's reach; it prints the median offsets
+of open hands and fists and the reach threshold that best separates them, as YAML lines for config/detector.yaml. The benchmark (bench_detector.py) uses seed 2026, which this tool refuses."""
 import argparse
 import os
 
@@ -25,7 +24,7 @@ WRONG_OBJECT = 0.06  # [m] detections farther than this from the truth are not t
 
 
 def measure(seeds, frames: int, cfg: DetectorConfig):
-    """Per detected hand: (is_open truth, offset along the normal [m], along the finger axis [m], reach [m])."""
+    """Per detected hand: (is_open truth, offset along the viewing ray [m], reach [m])."""
     detector = HandDetector(KINECT_V1_DEPTH, cfg)
     rows = []
     for seed in seeds:
@@ -39,9 +38,9 @@ def measure(seeds, frames: int, cfg: DetectorConfig):
                 continue
             if np.linalg.norm(det.observation.position - truth.position) > WRONG_OBJECT:
                 continue
-            residual = truth.position - det.pose.surface_point
-            rows.append((truth.is_open, -float(residual @ det.pose.normal), float(residual @ det.pose.finger_axis),
-                         det.openness.reach))
+            centroid = det.pose.disc_centroid
+            offset = float((truth.position - centroid) @ centroid) / float(np.linalg.norm(centroid))
+            rows.append((truth.is_open, offset, det.openness.reach))
     return np.array(rows, float)
 
 
@@ -66,9 +65,8 @@ def main():
     print(f"{len(rows)} hands found within {1000 * WRONG_OBJECT:.0f} mm ({np.count_nonzero(is_open)} open)")
     for name, select in (("open", is_open), ("closed", ~is_open)):
         print(f"  palm_offset_{name}: {np.median(rows[select, 1]):.4f}")
-        print(f"  palm_shift_{name}: {np.median(rows[select, 2]):.4f}")
-    threshold = best_threshold(rows[:, 3], is_open)
-    accuracy = np.mean((rows[:, 3] > threshold) == is_open)
+    threshold = best_threshold(rows[:, 2], is_open)
+    accuracy = np.mean((rows[:, 2] > threshold) == is_open)
     print(f"  open_reach: {threshold:.4f}   # {100 * accuracy:.1f} % of these hands classified right")
 
 

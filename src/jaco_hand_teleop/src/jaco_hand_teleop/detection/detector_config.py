@@ -8,7 +8,7 @@ from jaco_hand_teleop.config_loading import param
 class DetectorConfig:
     """Every tunable of :class:`~jaco_hand_teleop.detection.hand_detector.HandDetector`.
 
-    The palm offsets and shifts are calibrated on synthetic_camera scenes (see config/detector.yaml)."""
+    The palm offsets are calibrated on synthetic_camera scenes (see config/detector.yaml)."""
 
     min_range: float = param(0.4, unit="m", low=0.0, doc="readings nearer than this are treated as holes")
     max_range: float = param(4.0, unit="m", low=0.1, doc="readings farther than this are treated as holes")
@@ -40,18 +40,14 @@ class DetectorConfig:
                                           doc="thick parts farther than this many palm radii are forearm")
     hand_reach_ratio: float = param(3.6, low=1.5, high=8.0,
                                     doc="fingers are looked for within this many palm radii of the centre")
-    open_reach: float = param(0.105, unit="m", low=0.0, high=0.5,
+    open_reach: float = param(0.0974, unit="m", low=0.0, high=0.5,
                               doc="hand reaching farther than this beyond the palm centre is open")
     open_reach_scale: float = param(0.01, unit="m", low=0.0001, high=0.2,
                                     doc="reach distance from the threshold that gives 73 % confidence")
-    palm_offset_open: float = param(0.015, unit="m", low=-0.1, high=0.1,
-                                    doc="palm centre behind the visible surface along the normal, open hand")
-    palm_offset_closed: float = param(0.015, unit="m", low=-0.1, high=0.1,
-                                      doc="palm centre behind the visible surface along the normal, fist")
-    palm_shift_open: float = param(0.0054, unit="m", low=-0.1, high=0.1,
-                                   doc="palm centre beyond the inscribed disc's centre towards the fingers, open")
-    palm_shift_closed: float = param(-0.0066, unit="m", low=-0.1, high=0.1,
-                                     doc="palm centre beyond the inscribed disc's centre towards the fingers, fist")
+    palm_offset_open: float = param(0.017, unit="m", low=-0.1, high=0.1,
+                                    doc="palm centre behind the palm disc's visible surface along the viewing ray, open")
+    palm_offset_closed: float = param(0.0264, unit="m", low=-0.1, high=0.1,
+                                      doc="palm centre behind the palm disc's visible surface along the viewing ray, fist")
     plane_rms_scale: float = param(0.006, unit="m", low=0.0001, high=0.1,
                                    doc="palm plane fit residual at which orientation confidence halves")
     track_window: float = param(0.25, unit="m", low=0.02, high=2.0,

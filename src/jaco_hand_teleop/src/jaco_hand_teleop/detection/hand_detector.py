@@ -43,11 +43,11 @@ def _hand_confidence(palm_radius: float, cfg: DetectorConfig) -> float:
 
 
 def palm_centre(pose: PalmPose, is_open: bool, cfg: DetectorConfig) -> np.ndarray:
-    """Palm centre [m]: the surface point moved into the hand along the normal and along the finger axis by the
-    calibrated offsets of an open hand or a fist."""
-    depth = cfg.palm_offset_open if is_open else cfg.palm_offset_closed
-    shift = cfg.palm_shift_open if is_open else cfg.palm_shift_closed
-    return pose.surface_point - depth * pose.normal + shift * pose.finger_axis
+    """Palm centre [m]: the mean visible point of the palm disc moved away from the camera along its viewing ray
+    by the calibrated offset of an open hand or a fist (independent of the estimated orientation)."""
+    offset = cfg.palm_offset_open if is_open else cfg.palm_offset_closed
+    ray = pose.disc_centroid / np.linalg.norm(pose.disc_centroid)
+    return pose.disc_centroid + offset * ray
 
 
 class HandDetector:

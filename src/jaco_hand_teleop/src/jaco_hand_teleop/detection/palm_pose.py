@@ -20,6 +20,7 @@ class PalmPose:
     """Palm centre and orientation in the camera optical frame."""
 
     surface_point: np.ndarray  # [m] palm (or fist) surface point seen at the palm centre pixel
+    disc_centroid: np.ndarray  # [m] mean of the visible points of the palm disc (the surface point if none)
     orientation: np.ndarray   # quaternion (x, y, z, w): z = palm normal towards the camera, x = to the fingers
     normal: np.ndarray        # unit palm normal (the orientation's z axis)
     finger_axis: np.ndarray   # unit vector towards the middle finger (the orientation's x axis)
@@ -44,8 +45,9 @@ def estimate_palm_pose(parts: HandParts, intrinsics: CameraIntrinsics, cfg: Dete
     disc = hand_points(parts, (parts.radial <= PLANE_DISC) & parts.mask, intrinsics, MAX_FIT_POINTS)
     normal = np.array([0.0, 0.0, -1.0])
     rms = np.inf
+    centroid = disc.mean(axis=0) if disc.shape[0] else surface_point
     if disc.shape[0] >= 3:
-        centred = disc - disc.mean(axis=0)
+        centred = disc - centroid
         _, singular, vt = np.linalg.svd(centred, full_matrices=False)
         normal = vt[2] if vt[2][2] < 0 else -vt[2]
         rms = float(singular[2] / np.sqrt(disc.shape[0]))
@@ -61,6 +63,6 @@ def estimate_palm_pose(parts: HandParts, intrinsics: CameraIntrinsics, cfg: Dete
     x_axis /= np.linalg.norm(x_axis)
     rotation = np.column_stack((x_axis, np.cross(normal, x_axis), normal))
     plane_confidence = 1.0 / (1.0 + (rms / cfg.plane_rms_scale) ** 2)
-    return PalmPose(surface_point=surface_point, finger_axis=x_axis, orientation=Rotation.from_matrix(rotation).as_quat(),
+    return PalmPose(surface_point=surface_point, disc_centroid=centroid, finger_axis=x_axis, orientation=Rotation.from_matrix(rotation).as_quat(),
                     normal=normal, confidence=float(plane_confidence * DIRECTION_TRUST[cue]), plane_rms=rms,
                     direction_cue=cue, pixel=(int(round(u)), int(round(v))))
