@@ -23,8 +23,9 @@ def debug_image(depth: np.ndarray, detection: Detection, intrinsics: CameraIntri
     parts, obs = detection.parts, detection.observation
     if parts is not None and obs.present:
         (r0, c0), k = parts.origin, parts.step
-        view = image[r0:r0 + k * parts.mask.shape[0]:k, c0:c0 + k * parts.mask.shape[1]:k]
+        view = image[r0:r0 + k * parts.mask.shape[0], c0:c0 + k * parts.mask.shape[1]]
         for select, tint in ((parts.mask, HAND_TINT), (parts.fingers, FINGER_TINT), (parts.forearm, FOREARM_TINT)):
+            select = np.kron(select, np.ones((k, k), bool))[:view.shape[0], :view.shape[1]]  # crop px -> image px
             view[select] = (view[select] // 2 + tint // 2)
         cv2.circle(image, (obs.u, obs.v), int(parts.palm_radius), (255, 255, 0), 1)
         cv2.circle(image, (obs.u, obs.v), 3, (255, 0, 0), -1)
