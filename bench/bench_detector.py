@@ -6,8 +6,10 @@ on one fixed synthetic set, in the same run, on one core.
 The set comes from the synthetic camera's random_scene (distance 0.5-1.2 m, palm tilt up to +/-40 deg about each
 axis, open and closed, forearm down/back or up to 45 deg towards the camera, torso 0.05-0.6 m behind the palm,
 10 % of palms within 25 px of the border, 10 % hand-absent scenes). The detector's calibration used seeds 7 and
-8; the default seed here is a different one. Each frame is detected on its own (tracking off); a second part
-times a smoothly moving hand with tracking against the same frames with full searches."""
+8 (bench/calibrate_detector.py); the default seed here is a different one. Each frame is detected on its own
+(tracking off); a second part times a smoothly moving hand with tracking against the same frames with full
+searches. ms/frame is the CPU time of the detecting thread (time.thread_time: the cost on one core, which other
+processes sharing the core do not inflate); the wall-clock median is printed beside it."""
 import argparse
 import os
 import time
@@ -33,12 +35,13 @@ def _frames(count: int, seed: int):
 
 
 def _score(frames, detect):
-    errors, angles, correct_open, times = [], [], [], []
+    errors, angles, correct_open, times, walls = [], [], [], [], []
     hits = misses = false_pos = true_neg = 0
     for i, frame in enumerate(frames):
-        start = time.perf_counter()
+        start, wall = time.thread_time(), time.perf_counter()
         obs = detect(frame.depth_mm, float(i))
-        times.append(time.perf_counter() - start)
+        times.append(time.thread_time() - start)
+        walls.append(time.perf_counter() - wall)
         truth = frame.truth
         if truth.present and obs.present:
             hits += 1
@@ -59,7 +62,8 @@ def _score(frames, detect):
             "open/closed accuracy [%]": 100.0 * np.mean(correct_open),
             "recall [%]": 100.0 * hits / max(1, hits + misses),
             "false positives [%]": 100.0 * false_pos / max(1, false_pos + true_neg),
-            "ms/frame median": np.median(ms), "ms/frame p99": np.percentile(ms, 99)}, (hits + misses, false_pos + true_neg)
+            "ms/frame median": np.median(ms), "ms/frame p99": np.percentile(ms, 99),
+            "ms/frame median, wall clock": 1000.0 * np.median(walls)}, (hits + misses, false_pos + true_neg)
 
 
 def _moving_hand_timing(detector: HandDetector, frames: int = 150):
@@ -74,9 +78,9 @@ def _moving_hand_timing(detector: HandDetector, frames: int = 150):
         for i, depth in enumerate(depths):
             if reset:
                 detector.reset()
-            start = time.perf_counter()
+            start = time.thread_time()
             det = detector.detect(depth, i / 30.0)
-            times.append(time.perf_counter() - start)
+            times.append(time.thread_time() - start)
             tracked += det.tracked
         result[name] = (1000.0 * np.median(times), tracked)
     return result
