@@ -36,6 +36,7 @@ regulator:
   engage_dwell: 0.5              # [s] hand still this long engages
   engage_still_radius: 0.02      # [m] "still" = palm within this distance of where the dwell began
   disengage_distance: 0.35       # [m] palm farther than this from the engage point disengages (0 = never)
+  reacquire_time: 0.5            # [s] a hand back within this time after a loss resumes without re-engaging
   # --- joystick mode
   joystick_radius: 0.05          # [m] dead-zone sphere around the engage point
   joystick_ramp: 0.10            # [m] beyond the sphere the speed rises over this distance ...

@@ -1,13 +1,27 @@
 <launch>
-  <!-- The `make demo` session, headless. Grows with the stack: model + tf now; later the simulated arm,
-       regulator, detector and synthetic camera. session_report ends the launch when the session is over. -->
+  <!-- The `make demo` session, headless: synthetic Kinect -> hand detector -> regulator -> PyBullet Jaco, with
+       robot_state_publisher for tf and session_report, which prints what happened and ends the launch.
+       roslaunch launch/demo.launch [mode:=tracking|joystick] [real_time_factor:=1.0] [gui:=false] -->
   <arg name="variant" default="j2n6s300"/>
-  <arg name="duration" default="5.0" doc="[s] length of the session"/>
+  <arg name="mode" default="tracking"/>
+  <arg name="gui" default="false"/>
+  <arg name="real_time_factor" default="0.5" doc="simulated seconds per wall second: 0.5 leaves the synthetic camera and the detector enough of two cores (1.0 needs a quiet machine)"/>
+  <arg name="duration" default="32.0" doc="[s] simulated length of the session (the routine takes ~30 s)"/>
   <arg name="report" default="$(dirname)/../out/demo_report.json"/>
-  <include file="$(find jaco_description)/launch/display.launch">
-    <arg name="variant" value="$(arg variant)"/>
-    <arg name="rviz" value="false"/>
+  <param name="robot_description" textfile="$(find jaco_description)/urdf/$(arg variant).urdf"/>
+  <node name="robot_state_publisher" pkg="robot_state_publisher" type="robot_state_publisher"/>
+  <include file="$(dirname)/hw_interface.launch">
+    <arg name="gui" value="$(arg gui)"/>
+    <arg name="sim_time" value="true"/>
+    <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="urdf" value="$(find jaco_description)/urdf/$(arg variant).urdf"/>
   </include>
+  <include file="$(dirname)/synthetic_camera.launch"/>
+  <include file="$(dirname)/detector.launch"/>
+  <include file="$(dirname)/regulator.launch">
+    <arg name="mode" value="$(arg mode)"/>
+  </include>
+  <rosparam command="load" file="$(dirname)/../config/demo.yaml"/>
   <node name="session_report" pkg="jaco_hand_teleop" type="session_report" required="true" output="screen">
     <param name="duration" value="$(arg duration)"/>
     <param name="report" value="$(arg report)"/>

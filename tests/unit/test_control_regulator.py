@@ -130,15 +130,34 @@ def test_tool_speed_never_exceeds_the_cap(jaco):
 def test_hand_lost_then_reengage_recentres(jaco):
     reg, q = engaged(jaco)
     q, _ = run(jaco, reg, q, lambda t: PALM0 + [-0.1, 0.0, 0.0], 0.7, 2.0)
-    for t in np.arange(2.0, 2.5, DT):
+    back = 2.0 + reg.config.reacquire_time + 0.2          # gone for longer than the reacquire time
+    for t in np.arange(2.0, back, DT):
         out = reg.step(q, HandObservation.absent(t), t)
         q = q + out.joint_velocity * DT
     assert out.state == TeleopState.HAND_LOST and not out.joint_velocity.any()
     before = jaco.fk(q)[:3, 3]
     elsewhere = PALM0 + [0.15, 0.1, 0.1]                  # the hand comes back somewhere else
-    q, outs = run(jaco, reg, q, lambda t: elsewhere, 2.5, 4.0)
+    q, outs = run(jaco, reg, q, lambda t: elsewhere, back, back + 1.5)
     assert outs[-1].state == TeleopState.TRACKING
     np.testing.assert_allclose(jaco.fk(q)[:3, 3], before, atol=2e-3)   # no jump: re-centred on the tool
+
+
+def test_a_short_dropout_resumes_the_same_engagement(jaco):
+    """A hand missing for less than reacquire_time (dropped frames) stops the arm, then tracking resumes towards
+    the same target: no re-centring, so the tool ends where the palm displacement since engage says."""
+    reg, q = engaged(jaco)
+    engage_tool = jaco.fk(q)[:3, 3]
+    offset = np.array([-0.1, 0.0, 0.0])
+    q, _ = run(jaco, reg, q, lambda t: PALM0 + offset, 0.7, 0.9)
+    for t in np.arange(0.9, 0.9 + 0.5 * reg.config.reacquire_time, DT):
+        out = reg.step(q, HandObservation.absent(t), t)
+        q = q + out.joint_velocity * DT
+    assert out.state == TeleopState.HAND_LOST
+    t_back = 0.9 + 0.5 * reg.config.reacquire_time
+    q, outs = run(jaco, reg, q, lambda t: PALM0 + offset, t_back, t_back + 4.0)
+    assert all(o.state != TeleopState.ENGAGING for o in outs)     # no dwell: it did not re-engage
+    expected = engage_tool + reg.mapping.displacement(offset)
+    np.testing.assert_allclose(jaco.fk(q)[:3, 3], expected, atol=3e-3)
 
 
 def test_fist_closes_the_gripper_after_the_hysteresis(jaco):

@@ -1,6 +1,8 @@
 """Conversion between the core's :class:`HandObservation` and the ``jaco_hand_teleop/HandObservation`` message.
 
 Imports message classes only (genpy), not rospy, so it is usable and testable without a roscore."""
+from typing import Optional
+
 import genpy
 import numpy as np
 
@@ -8,10 +10,11 @@ from jaco_hand_teleop.hand_observation import HandObservation
 from jaco_hand_teleop.msg import HandObservation as HandObservationMsg
 
 
-def to_msg(obs: HandObservation, frame_id: str) -> HandObservationMsg:
-    """Message for ``obs`` in ``frame_id`` (the camera's optical frame)."""
+def to_msg(obs: HandObservation, frame_id: str, stamp: Optional[genpy.Time] = None) -> HandObservationMsg:
+    """Message for ``obs`` in ``frame_id`` (the camera's optical frame). ``stamp``, when given, is used verbatim
+    (pass the image's header stamp: ``obs.stamp`` as float seconds loses nanoseconds at today's epoch)."""
     msg = HandObservationMsg()
-    msg.header.stamp = genpy.Time.from_sec(max(0.0, float(obs.stamp)))
+    msg.header.stamp = stamp if stamp is not None else genpy.Time.from_sec(max(0.0, float(obs.stamp)))
     msg.header.frame_id = frame_id
     msg.present = bool(obs.present)
     p = np.asarray(obs.position, float)

@@ -14,7 +14,7 @@ from jaco_hand_teleop.errors import HardwareError
 from jaco_hw_interface.backend_registry import register_backend
 from jaco_hw_interface.jaco_defaults import KINOVA_HOME
 from jaco_hw_interface.pybullet_scene import SceneBodies, build_scene
-from jaco_hw_interface.robot_hw import RobotHW
+from jaco_hw_interface.robot_hw import RobotHW, SceneObject
 
 MAX_CATCH_UP = 0.25  # [s] of physics stepped at most per read, so a stalled loop does not freeze in catch-up
 
@@ -147,6 +147,9 @@ class PyBulletBackend(RobotHW):
     def object_position(self) -> np.ndarray:
         """The graspable cube's centre [m] in the base frame (for tests and the demo)."""
         return np.array(self.client.getBasePositionAndOrientation(self.scene.graspable)[0])
+
+    def scene_objects(self) -> Dict[str, SceneObject]:
+        return {"cube": SceneObject(self.object_position(), self.config.object_size)} if self.config.table else {}
 
     def close(self) -> None:
         self.client.disconnect()

@@ -64,6 +64,14 @@ class HardwareState:
         return HardwareState(*(np.zeros(n) for n in (arm, arm, arm, fingers, fingers, fingers)))
 
 
+@dataclass(frozen=True)
+class SceneObject:
+    """A cube in a simulated scene."""
+
+    position: np.ndarray  # [m] centre in the arm's base (world) frame
+    size: float           # [m] edge
+
+
 class RobotHW(abc.ABC):
     """Base class of the backends. Subclasses set ``Config`` to their frozen parameter dataclass."""
 
@@ -99,4 +107,9 @@ class RobotHW(abc.ABC):
 
     def diagnostics(self) -> Dict[str, str]:
         """Backend-specific diagnostics (key -> value text) for /diagnostics; empty by default."""
+        return {}
+
+    def scene_objects(self) -> Dict[str, "SceneObject"]:
+        """Name -> the objects a simulation knows about (for rviz, the demo report and tests); a real arm knows
+        none."""
         return {}

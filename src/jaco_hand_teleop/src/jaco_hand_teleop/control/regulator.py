@@ -57,7 +57,8 @@ class Regulator:
         self.orientation_filter = OrientationSmoother(config.orientation_filter_min_cutoff,
                                                       config.orientation_filter_beta, config.filter_d_cutoff)
         self.hysteresis = OpenCloseHysteresis(config.gripper_switch_frames, config.min_confidence)
-        self.engage = EngageStateMachine(config.engage_dwell, config.engage_still_radius, config.disengage_distance)
+        self.engage = EngageStateMachine(config.engage_dwell, config.engage_still_radius, config.disengage_distance,
+                                          config.reacquire_time)
         self.reset()
 
     def reset(self) -> None:

@@ -47,6 +47,7 @@ class RegulatorConfig:
     engage_dwell: float = param(0.5, unit="s", low=0.0, high=10.0)
     engage_still_radius: float = param(0.02, unit="m", low=0.0, high=0.5, low_open=True)
     disengage_distance: float = param(0.35, unit="m", low=0.0, high=5.0)
+    reacquire_time: float = param(0.5, unit="s", low=0.0, high=5.0)
     # joystick
     joystick_radius: float = param(0.05, unit="m", low=0.0, high=1.0)
     joystick_ramp: float = param(0.10, unit="m", low=0.0, high=1.0, low_open=True)

@@ -1,0 +1,141 @@
+"""What happened in a teleoperation session, from the streams a monitor records (pure: no rospy).
+
+The monitor (scripts/session_report) feeds timestamped samples in; :meth:`SessionRecorder.summary` condenses
+them into figures a person can check: detector error against the synthetic camera's truth, the regulator's
+state changes, how closely the tool followed its target, the gripper's switches and whether the object rose."""
+import bisect
+from dataclasses import dataclass, field
+from typing import Dict, List, Optional, Tuple
+
+import numpy as np
+
+from jaco_hand_teleop.hand_observation import HandObservation
+
+LIFT_SUCCESS = 0.10   # [m] the object counts as picked up when it rose this much above where it started
+
+
+@dataclass(frozen=True)
+class SessionSummary:
+    """Named figures of one session (lengths [m], times [s] since the session started)."""
+
+    duration: float
+    frames_truth: int                      # frames in which the synthetic person showed a hand
+    frames_detected: int                   # of those, frames the detector reported a hand for
+    false_detections: int                  # detector hands in frames without one
+    palm_error_median: Optional[float]     # detected vs true palm centre
+    palm_error_p90: Optional[float]
+    open_agreement: Optional[float]        # [0..1] detected open/closed == truth
+    states: Tuple[Tuple[float, str], ...]  # (time, state) at each change of the regulator's state
+    tracking_error_median: Optional[float]  # tool to target distance while tracking
+    tracking_error_max: Optional[float]
+    tool_travel: float                     # path length of the tool
+    gripper_switches: Tuple[Tuple[float, float, Tuple[float, ...]], ...]  # (time, command, tool xyz) per change
+    object_rise: Optional[float]           # highest rise of the object above its start
+    rates: Dict[str, float]                # [Hz] topic -> mean rate
+
+    @property
+    def engaged(self) -> bool:
+        return any(state in ("tracking", "joystick") for _, state in self.states)
+
+    @property
+    def picked_up(self) -> bool:
+        return self.object_rise is not None and self.object_rise >= LIFT_SUCCESS
+
+
+def _median(values: List[float]) -> Optional[float]:
+    return float(np.median(values)) if values else None
+
+
+@dataclass
+class SessionRecorder:
+    """Collects samples; every ``t`` is [s] on the session's clock."""
+
+    truth: Dict[int, HandObservation] = field(default_factory=dict)       # by image stamp [ns]
+    detections: Dict[int, HandObservation] = field(default_factory=dict)  # by image stamp [ns]
+    states: List[Tuple[float, str]] = field(default_factory=list)
+    tool: List[Tuple[float, np.ndarray]] = field(default_factory=list)
+    targets: List[Tuple[float, np.ndarray]] = field(default_factory=list)
+    gripper: List[Tuple[float, float]] = field(default_factory=list)
+    object_heights: List[float] = field(default_factory=list)
+    topic_times: Dict[str, List[float]] = field(default_factory=dict)
+
+    def tick(self, topic: str, t: float) -> None:
+        self.topic_times.setdefault(topic, []).append(t)
+
+    def add_state(self, t: float, state: str) -> None:
+        if not self.states or self.states[-1][1] != state:
+            self.states.append((t, state))
+
+    def add_gripper(self, t: float, command: float) -> None:
+        if not self.gripper or self.gripper[-1][1] != command:
+            self.gripper.append((t, command))
+
+    def _state_at(self, t: float) -> Optional[str]:
+        index = bisect.bisect_right([s for s, _ in self.states], t) - 1
+        return self.states[index][1] if index >= 0 else None
+
+    def summary(self, start: float, end: float) -> SessionSummary:
+        palm_errors, agree, detected, false = [], [], 0, 0
+        for stamp, truth in self.truth.items():
+            found = self.detections.get(stamp)
+            if not truth.present:
+                false += int(found is not None and found.present)
+                continue
+            if found is None or not found.present:
+                continue
+            detected += 1
+            palm_errors.append(float(np.linalg.norm(found.position - truth.position)))
+            agree.append(found.is_open == truth.is_open)
+        tracking = []
+        tool_times = [t for t, _ in self.tool]
+        for t, target in self.targets:
+            if self._state_at(t) != "tracking" or not self.tool:
+                continue
+            index = min(bisect.bisect_left(tool_times, t), len(self.tool) - 1)
+            tracking.append(float(np.linalg.norm(self.tool[index][1] - target)))
+        travel = float(sum(np.linalg.norm(b[1] - a[1]) for a, b in zip(self.tool, self.tool[1:])))
+
+        def tool_at(t: float) -> Tuple[float, ...]:
+            if not self.tool:
+                return ()
+            index = min(bisect.bisect_left(tool_times, t), len(self.tool) - 1)
+            return tuple(float(v) for v in self.tool[index][1])
+        heights = self.object_heights
+        rates = {topic: (len(times) - 1) / (times[-1] - times[0]) for topic, times in self.topic_times.items()
+                 if len(times) > 1 and times[-1] > times[0]}
+        shown = sum(1 for o in self.truth.values() if o.present)
+        return SessionSummary(
+            duration=end - start, frames_truth=shown, frames_detected=detected, false_detections=false,
+            palm_error_median=_median(palm_errors),
+            palm_error_p90=float(np.percentile(palm_errors, 90)) if palm_errors else None,
+            open_agreement=float(np.mean(agree)) if agree else None,
+            states=tuple((t - start, s) for t, s in self.states),
+            tracking_error_median=_median(tracking), tracking_error_max=max(tracking) if tracking else None,
+            tool_travel=travel, gripper_switches=tuple((t - start, g, tool_at(t)) for t, g in self.gripper),
+            object_rise=(max(heights) - heights[0]) if heights else None, rates=rates)
+
+
+def _mm(value: Optional[float]) -> str:
+    return "n/a" if value is None else f"{value * 1e3:.1f} mm"
+
+
+def format_summary(s: SessionSummary) -> List[str]:
+    """The summary as lines for a terminal."""
+    lines = [f"session: {s.duration:.1f} s"]
+    if s.frames_truth:
+        lines.append(f"detector: hand found in {s.frames_detected}/{s.frames_truth} frames that showed one, "
+                     f"{s.false_detections} false; palm error median {_mm(s.palm_error_median)}, "
+                     f"p90 {_mm(s.palm_error_p90)}; open/closed right in "
+                     + ("n/a" if s.open_agreement is None else f"{100 * s.open_agreement:.1f} %"))
+    lines.append("regulator: " + (" -> ".join(f"{state} ({t:.1f} s)" for t, state in s.states) or "no status"))
+    lines.append(f"tool: travelled {s.tool_travel:.3f} m; distance to target while tracking median "
+                 f"{_mm(s.tracking_error_median)}, max {_mm(s.tracking_error_max)}")
+    lines.append("gripper: " + ("; ".join(f"{'closed' if g > 0.5 else 'open'} at {t:.1f} s"
+                                          + (" with the tool at (" + ", ".join(f"{v:.3f}" for v in xyz) + ") m"
+                                             if xyz else "")
+                                          for t, g, xyz in s.gripper_switches) or "no command"))
+    if s.object_rise is not None:
+        lines.append(f"object: rose {s.object_rise * 1e3:.0f} mm -> "
+                     + ("picked up" if s.picked_up else "not picked up"))
+    lines.append("rates: " + ", ".join(f"{topic} {hz:.1f} Hz" for topic, hz in sorted(s.rates.items())))
+    return lines
