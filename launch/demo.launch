@@ -8,6 +8,7 @@
   <arg name="real_time_factor" default="0.5" doc="simulated seconds per wall second: 0.5 leaves the synthetic camera and the detector enough of two cores (1.0 needs a quiet machine)"/>
   <arg name="duration" default="32.0" doc="[s] simulated length of the session (the routine takes ~30 s)"/>
   <arg name="report" default="$(dirname)/../out/demo_report.json"/>
+  <arg name="session_report" default="true" doc="false: no report node (the launch then runs until stopped)"/>
   <param name="robot_description" textfile="$(find jaco_description)/urdf/$(arg variant).urdf"/>
   <node name="robot_state_publisher" pkg="robot_state_publisher" type="robot_state_publisher"/>
   <include file="$(dirname)/hw_interface.launch">
@@ -22,7 +23,8 @@
     <arg name="mode" value="$(arg mode)"/>
   </include>
   <rosparam command="load" file="$(dirname)/../config/demo.yaml"/>
-  <node name="session_report" pkg="jaco_hand_teleop" type="session_report" required="true" output="screen">
+  <node name="session_report" pkg="jaco_hand_teleop" type="session_report" required="true" output="screen"
+        if="$(arg session_report)">
     <param name="duration" value="$(arg duration)"/>
     <param name="report" value="$(arg report)"/>
   </node>
