@@ -78,8 +78,6 @@ def test_no_false_hand_on_the_room_or_the_body_alone(scene):
     assert not det.observation.present
 
 
-@pytest.mark.xfail(strict=True, reason="known false positive: the low table's corner cut by the image corner "
-                                       "passes as a hand (the floor patch there is now beyond max_hand_distance)")
 def test_hand_nearer_than_the_sensor_minimum_is_not_reported():
     truth, det = _detect(Scene(hand=HandPose((0.0, 0.0, 0.3), openness=1.0)))
     assert not truth.present and not det.observation.present

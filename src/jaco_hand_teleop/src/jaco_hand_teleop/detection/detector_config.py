@@ -40,13 +40,13 @@ class DetectorConfig:
                                           doc="thick parts farther than this many palm radii are forearm")
     hand_reach_ratio: float = param(3.6, low=1.5, high=8.0,
                                     doc="fingers are looked for within this many palm radii of the centre")
-    open_reach: float = param(0.0974, unit="m", low=0.0, high=0.5,
+    open_reach: float = param(0.0918, unit="m", low=0.0, high=0.5,
                               doc="hand reaching farther than this beyond the palm centre is open")
     open_reach_scale: float = param(0.01, unit="m", low=0.0001, high=0.2,
                                     doc="reach distance from the threshold that gives 73 % confidence")
-    palm_offset_open: float = param(0.017, unit="m", low=-0.1, high=0.1,
+    palm_offset_open: float = param(0.0173, unit="m", low=-0.1, high=0.1,
                                     doc="palm centre behind the palm disc's visible surface along the viewing ray, open")
-    palm_offset_closed: float = param(0.0264, unit="m", low=-0.1, high=0.1,
+    palm_offset_closed: float = param(0.0274, unit="m", low=-0.1, high=0.1,
                                       doc="palm centre behind the palm disc's visible surface along the viewing ray, fist")
     plane_rms_scale: float = param(0.006, unit="m", low=0.0001, high=0.1,
                                    doc="palm plane fit residual at which orientation confidence halves")

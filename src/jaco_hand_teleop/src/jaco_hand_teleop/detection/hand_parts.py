@@ -13,6 +13,7 @@ from jaco_hand_teleop.detection.outline_distance import outline_distance
 BORDER_PAD = 64        # [image px] how far a silhouette cut by the image border is taken to go on
 CENTRE_RIDGE = 0.95    # pixels within this fraction of the largest palm radius average into the centre
 SURFACE_DISC = 0.5     # [palm radii] disc whose median depth is the palm surface depth
+NO_DEPTH = 1e3          # [m] stands for "no coarse neighbour" when looking for the nearest one
 PALM_SAMPLES = 12      # [crop px] the crop is sampled so that the palm radius spans at least this many pixels
 
 
@@ -41,7 +42,8 @@ class HandParts:
 def _candidate_mask(image: DepthImage, candidate: HandCandidate, crop: Tuple[int, int, int, int], step: int,
                     depth: np.ndarray, cfg: DetectorConfig) -> np.ndarray:
     """Crop pixels of the candidate (sampled every ``step`` image px from the corner of the image ``crop``):
-    near a coarse candidate pixel and at a depth like its."""
+    within one coarse pixel of the candidate and, up to the jump tolerance, inside the depth range of the
+    candidate's coarse pixels there."""
     s = image.step
     box = candidate.box
     coarse = np.where(candidate.mask, image.coarse[box[0]:box[2], box[1]:box[3]], 0).astype(np.float32)
@@ -51,9 +53,10 @@ def _candidate_mask(image: DepthImage, candidate: HandCandidate, crop: Tuple[int
     reference = coarse[np.clip(rows, 0, coarse.shape[0] - 1)[:, None], np.clip(cols, 0, coarse.shape[1] - 1)]
     reach = -(-s // step)  # one coarse pixel [crop px], rounded up
     kernel = np.ones((2 * reach + 1, 2 * reach + 1), np.uint8)
-    reference = cv2.dilate(reference, kernel)  # grey dilation: the farthest neighbour's depth
-    tolerance = cfg.jump_base + cfg.jump_per_m2 * reference * reference
-    return (depth > 0) & (reference > 0) & (np.abs(depth - reference) <= tolerance)
+    farthest = cv2.dilate(reference, kernel)
+    nearest = cv2.erode(np.where(reference > 0, reference, np.float32(NO_DEPTH)), kernel)
+    tolerance = cfg.jump_base + cfg.jump_per_m2 * farthest * farthest
+    return (depth > 0) & (farthest > 0) & (depth >= nearest - tolerance) & (depth <= farthest + tolerance)
 
 
 def extract_hand_parts(image: DepthImage, candidate: HandCandidate, cfg: DetectorConfig) -> Optional[HandParts]:
