@@ -12,6 +12,7 @@ import numpy as np
 from jaco_hand_teleop.hand_observation import HandObservation
 
 LIFT_SUCCESS = 0.10   # [m] the object counts as picked up when it rose this much above where it started
+DROPOUT = 0.5         # [s] a hand_lost this short, back to the same state after it, counts as a dropout
 
 
 @dataclass(frozen=True)
@@ -25,7 +26,8 @@ class SessionSummary:
     palm_error_median: Optional[float]     # detected vs true palm centre
     palm_error_p90: Optional[float]
     open_agreement: Optional[float]        # [0..1] detected open/closed == truth
-    states: Tuple[Tuple[float, str], ...]  # (time, state) at each change of the regulator's state
+    states: Tuple[Tuple[float, str], ...]  # (time, state) at each change of the regulator's state, dropouts aside
+    dropouts: int                          # brief hand_lost stops the session resumed from (see DROPOUT)
     tracking_error_median: Optional[float]  # tool to target distance while tracking
     tracking_error_max: Optional[float]
     tool_travel: float                     # path length of the tool
@@ -70,6 +72,20 @@ class SessionRecorder:
         if not self.gripper or self.gripper[-1][1] != command:
             self.gripper.append((t, command))
 
+    def _without_dropouts(self) -> Tuple[List[Tuple[float, str]], int]:
+        """The state changes with every short hand_lost between two equal states folded away, and their count."""
+        kept: List[Tuple[float, str]] = []
+        dropouts = 0
+        for i, (t, state) in enumerate(self.states):
+            if state == "hand_lost" and 0 < i < len(self.states) - 1 and kept \
+                    and self.states[i + 1][1] == kept[-1][1] and self.states[i + 1][0] - t < DROPOUT:
+                dropouts += 1
+                continue
+            if kept and kept[-1][1] == state:
+                continue
+            kept.append((t, state))
+        return kept, dropouts
+
     def _state_at(self, t: float) -> Optional[str]:
         index = bisect.bisect_right([s for s, _ in self.states], t) - 1
         return self.states[index][1] if index >= 0 else None
@@ -104,12 +120,13 @@ class SessionRecorder:
         rates = {topic: (len(times) - 1) / (times[-1] - times[0]) for topic, times in self.topic_times.items()
                  if len(times) > 1 and times[-1] > times[0]}
         shown = sum(1 for o in self.truth.values() if o.present)
+        states, dropouts = self._without_dropouts()
         return SessionSummary(
             duration=end - start, frames_truth=shown, frames_detected=detected, false_detections=false,
             palm_error_median=_median(palm_errors),
             palm_error_p90=float(np.percentile(palm_errors, 90)) if palm_errors else None,
             open_agreement=float(np.mean(agree)) if agree else None,
-            states=tuple((t - start, s) for t, s in self.states),
+            states=tuple((t - start, s) for t, s in states), dropouts=dropouts,
             tracking_error_median=_median(tracking), tracking_error_max=max(tracking) if tracking else None,
             tool_travel=travel, gripper_switches=tuple((t - start, g, tool_at(t)) for t, g in self.gripper),
             object_rise=(max(heights) - heights[0]) if heights else None, rates=rates)
@@ -127,7 +144,8 @@ def format_summary(s: SessionSummary) -> List[str]:
                      f"{s.false_detections} false; palm error median {_mm(s.palm_error_median)}, "
                      f"p90 {_mm(s.palm_error_p90)}; open/closed right in "
                      + ("n/a" if s.open_agreement is None else f"{100 * s.open_agreement:.1f} %"))
-    lines.append("regulator: " + (" -> ".join(f"{state} ({t:.1f} s)" for t, state in s.states) or "no status"))
+    lines.append("regulator: " + (" -> ".join(f"{state} ({t:.1f} s)" for t, state in s.states) or "no status")
+                 + (f"; {s.dropouts} brief hand dropouts (arm stopped, then resumed)" if s.dropouts else ""))
     lines.append(f"tool: travelled {s.tool_travel:.3f} m; distance to target while tracking median "
                  f"{_mm(s.tracking_error_median)}, max {_mm(s.tracking_error_max)}")
     lines.append("gripper: " + ("; ".join(f"{'closed' if g > 0.5 else 'open'} at {t:.1f} s"
