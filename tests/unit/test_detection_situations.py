@@ -56,6 +56,17 @@ def test_fist_is_closed_and_located(z):
     assert np.linalg.norm(obs.position - truth.position) < 0.03
 
 
+def test_fist_with_a_straight_wrist_gets_the_palm_frame_with_less_confidence_than_an_open_hand():
+    fist_truth, fist = _detect(Scene(hand=HandPose((0.0, 0.0, 0.8), openness=0.0), forearm_direction=(0, 1, 0)))
+    _, open_hand = _detect(Scene(hand=HandPose((0.0, 0.0, 0.8), openness=1.0), forearm_direction=(0, 1, 0)))
+    r_true = Rotation.from_quat(fist_truth.orientation).as_matrix()
+    r_est = Rotation.from_quat(fist.observation.orientation).as_matrix()
+    assert not fist.observation.is_open
+    assert _angle_deg(r_est[:, 2], r_true[:, 2]) < 15.0  # palm normal (the fist's front is not the palm plane)
+    assert _angle_deg(r_est[:, 0], r_true[:, 0]) < 15.0  # towards the middle finger's knuckle
+    assert 0.0 < fist.observation.orientation_confidence < open_hand.observation.orientation_confidence
+
+
 def test_torso_just_behind_the_hand_does_not_capture_the_palm():
     truth, det = _detect(Scene(hand=HandPose((0.0, 0.0, 0.9), openness=1.0), torso_depth_offset=0.07,
                                torso_lateral_offset=(0.05, 0.15)))

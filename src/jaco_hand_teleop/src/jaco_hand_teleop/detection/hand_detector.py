@@ -12,7 +12,7 @@ from jaco_hand_teleop.detection.detector_config import DetectorConfig
 from jaco_hand_teleop.detection.hand_parts import HandParts, extract_hand_parts
 from jaco_hand_teleop.detection.hand_tracker import HandTracker, TrackPrediction
 from jaco_hand_teleop.detection.openness_classifier import OpennessEstimate, classify_openness
-from jaco_hand_teleop.detection.palm_pose import PalmPose, estimate_palm_pose
+from jaco_hand_teleop.detection.palm_pose import PalmPose, estimate_palm_pose, fist_pose
 from jaco_hand_teleop.hand_observation import HandObservation
 
 MIN_VALID_FRACTION = 0.01  # a frame with fewer readings than this is reported as "no depth"
@@ -132,5 +132,6 @@ class HandDetector:
             if not cfg.min_palm_radius <= radius <= cfg.max_palm_radius:
                 continue
             pose = estimate_palm_pose(parts, cam, cfg)
-            return parts, classify_openness(parts, pose, cam, cfg), pose
+            openness = classify_openness(parts, pose, cam, cfg)
+            return parts, openness, pose if openness.is_open else fist_pose(pose)
         return None

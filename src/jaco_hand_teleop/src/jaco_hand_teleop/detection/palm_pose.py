@@ -1,6 +1,6 @@
 """Palm centre in 3-D and palm orientation: normal from a plane fit to the palm disc, in-plane x axis away from
 the forearm (or towards the fingers when no forearm is seen)."""
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy.spatial.transform import Rotation
@@ -12,6 +12,7 @@ from jaco_hand_teleop.detection.hand_parts import HandParts
 PLANE_DISC = 0.8          # [palm radii] disc of points used for the plane fit
 MAX_FIT_POINTS = 600      # the plane fit sub-samples to about this many points
 MIN_DIRECTION_PIXELS = 20  # [image px] smaller forearm / finger areas give no direction cue
+FIST_TRUST = 0.5         # orientation confidence factor of a fist (roll about the x axis not observed)
 DIRECTION_TRUST = {"forearm": 1.0, "fingers": 0.6, "none": 0.0}  # how far each x-axis cue is trusted
 
 
@@ -27,6 +28,7 @@ class PalmPose:
     confidence: float         # [0..1] of the orientation
     plane_rms: float          # [m] residual of the plane fit
     direction_cue: str        # "forearm", "fingers" or "none": what fixed the x axis
+    hand_direction: np.ndarray  # unit 3-D vector forearm -> palm (or palm -> fingers), not projected on the plane
     pixel: tuple              # (u, v) [px] palm centre column and row in the image
 
 
@@ -55,14 +57,34 @@ def estimate_palm_pose(parts: HandParts, intrinsics: CameraIntrinsics, cfg: Dete
     for name, select, sign in (("forearm", parts.forearm, -1.0), ("fingers", parts.fingers, 1.0)):
         if np.count_nonzero(select) * parts.step ** 2 >= MIN_DIRECTION_PIXELS:
             cue = name
-            direction = sign * (hand_points(parts, select, intrinsics, MAX_FIT_POINTS).mean(axis=0) - surface_point)
+            direction = sign * (hand_points(parts, select, intrinsics, MAX_FIT_POINTS).mean(axis=0) - centroid)
             break
     x_axis = direction - np.dot(direction, normal) * normal
-    if np.linalg.norm(x_axis) < 1e-9:
+    if np.linalg.norm(x_axis) < 1e-9 or np.linalg.norm(direction) < 1e-9:
         cue, x_axis = "none", np.cross([1.0, 0.0, 0.0], normal)
+        direction = x_axis
     x_axis /= np.linalg.norm(x_axis)
-    rotation = np.column_stack((x_axis, np.cross(normal, x_axis), normal))
     plane_confidence = 1.0 / (1.0 + (rms / cfg.plane_rms_scale) ** 2)
-    return PalmPose(surface_point=surface_point, disc_centroid=centroid, finger_axis=x_axis, orientation=Rotation.from_matrix(rotation).as_quat(),
-                    normal=normal, confidence=float(plane_confidence * DIRECTION_TRUST[cue]), plane_rms=rms,
-                    direction_cue=cue, pixel=(int(round(u)), int(round(v))))
+    return PalmPose(surface_point=surface_point, disc_centroid=centroid, finger_axis=x_axis,
+                    orientation=_quaternion(x_axis, normal), normal=normal,
+                    confidence=float(plane_confidence * DIRECTION_TRUST[cue]), plane_rms=rms, direction_cue=cue,
+                    hand_direction=direction / np.linalg.norm(direction), pixel=(int(round(u)), int(round(v))))
+
+
+def fist_pose(pose: PalmPose) -> PalmPose:
+    """``pose`` for a closed fist: its visible front (curled fingers over the palm) is no palm plane, so the
+    normal is taken as the direction towards the camera perpendicular to the forearm -> palm direction, which
+    becomes the x axis; the roll about that axis is not observed, and the confidence says so."""
+    ray = pose.disc_centroid / np.linalg.norm(pose.disc_centroid)
+    x_axis = pose.hand_direction
+    normal = np.dot(ray, x_axis) * x_axis - ray
+    if pose.direction_cue == "none" or np.linalg.norm(normal) < 1e-6:
+        return replace(pose, confidence=pose.confidence * FIST_TRUST)
+    normal /= np.linalg.norm(normal)
+    return replace(pose, normal=normal, finger_axis=x_axis, orientation=_quaternion(x_axis, normal),
+                   confidence=DIRECTION_TRUST[pose.direction_cue] * FIST_TRUST)
+
+
+def _quaternion(x_axis: np.ndarray, z_axis: np.ndarray) -> np.ndarray:
+    """Quaternion (x, y, z, w) of the right-handed frame with these orthonormal x and z axes."""
+    return Rotation.from_matrix(np.column_stack((x_axis, np.cross(z_axis, x_axis), z_axis))).as_quat()
