@@ -34,6 +34,8 @@ class SessionSummary:
     gripper_switches: Tuple[Tuple[float, float, Tuple[float, ...]], ...]  # (time, command, tool xyz) per change
     object_rise: Optional[float]           # highest rise of the object above its start
     rates: Dict[str, float]                # [Hz] topic -> mean rate
+    hand_latency_median: Optional[float]   # [s] image stamp -> detection received
+    hand_latency_p99: Optional[float]
 
     @property
     def engaged(self) -> bool:
@@ -60,6 +62,7 @@ class SessionRecorder:
     gripper: List[Tuple[float, float]] = field(default_factory=list)
     object_heights: List[float] = field(default_factory=list)
     topic_times: Dict[str, List[float]] = field(default_factory=dict)
+    hand_latencies: List[float] = field(default_factory=list)   # [s]
 
     def tick(self, topic: str, t: float) -> None:
         self.topic_times.setdefault(topic, []).append(t)
@@ -129,7 +132,9 @@ class SessionRecorder:
             states=tuple((t - start, s) for t, s in states), dropouts=dropouts,
             tracking_error_median=_median(tracking), tracking_error_max=max(tracking) if tracking else None,
             tool_travel=travel, gripper_switches=tuple((t - start, g, tool_at(t)) for t, g in self.gripper),
-            object_rise=(max(heights) - heights[0]) if heights else None, rates=rates)
+            object_rise=(max(heights) - heights[0]) if heights else None, rates=rates,
+            hand_latency_median=_median(self.hand_latencies),
+            hand_latency_p99=float(np.percentile(self.hand_latencies, 99)) if self.hand_latencies else None)
 
 
 def _mm(value: Optional[float]) -> str:
@@ -155,5 +160,8 @@ def format_summary(s: SessionSummary) -> List[str]:
     if s.object_rise is not None:
         lines.append(f"object: rose {s.object_rise * 1e3:.0f} mm -> "
                      + ("picked up" if s.picked_up else "not picked up"))
-    lines.append("rates: " + ", ".join(f"{topic} {hz:.1f} Hz" for topic, hz in sorted(s.rates.items())))
+    lines.append("rates: " + ", ".join(f"{topic} {hz:.1f} Hz" for topic, hz in sorted(s.rates.items()))
+                 + ("" if s.hand_latency_median is None else
+                    f"; image -> /hand latency median {s.hand_latency_median * 1e3:.0f} ms, "
+                    f"p99 {s.hand_latency_p99 * 1e3:.0f} ms"))
     return lines
