@@ -59,11 +59,12 @@ def test_fresh_command_within_limits_passes_through():
     assert report == type(report)()
 
 
-def test_velocity_is_clipped_to_the_urdf_limit():
+def test_velocity_is_scaled_to_the_urdf_limit_keeping_its_direction():
     safety, watchdog = _safety()
     watchdog.feed(0.0)
+    # limits 1.0 and 0.5 rad/s: joint 2 is 10x too fast, so the whole vector is scaled by 1/10
     cmd, report = safety.apply(_velocity([5.0, -5.0, 0.0]), _state([0, 0, 0]), 0.0, PERIOD)
-    assert cmd.velocity.tolist() == pytest.approx([1.0, -0.5, 0.0]) and report.velocity_clipped
+    assert cmd.velocity.tolist() == pytest.approx([0.5, -0.5, 0.0]) and report.velocity_clipped
 
 
 @pytest.mark.parametrize("bad", [math.nan, math.inf, -math.inf])

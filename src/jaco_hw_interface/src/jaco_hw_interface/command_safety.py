@@ -1,9 +1,11 @@
 """The shared safety layer applied before every ``write``, whatever the backend: NaN/inf rejection, the URDF's
-position and velocity limits, and the command watchdog (pure Python)."""
+position and velocity limits (a too fast velocity vector is scaled as a whole, keeping its direction), and the
+command watchdog (pure Python)."""
 from dataclasses import dataclass
 
 import numpy as np
 
+from jaco_hand_teleop.control.motion_limits import scale_to_velocity_limits
 from jaco_hw_interface.command_watchdog import CommandWatchdog
 from jaco_hw_interface.robot_hw import CommandMode, HardwareState, JointCommand
 from jaco_hw_interface.robot_limits import RobotLimits
@@ -45,7 +47,7 @@ class CommandSafety:
                 stale, velocity = True, np.zeros(arm.count)
             elif velocity.shape != (arm.count,) or not np.all(np.isfinite(velocity)):
                 not_finite, velocity = True, np.zeros(arm.count)
-            limited = np.clip(velocity, -arm.velocity, arm.velocity)
+            limited, _ = scale_to_velocity_limits(velocity, arm.velocity)   # as a whole: the direction is kept
             # never drive past a position limit within this period (continuous joints have +-inf limits)
             reach_low, reach_high = (arm.lower - q) / period, (arm.upper - q) / period
             bounded = np.clip(limited, np.minimum(reach_low, 0.0), np.maximum(reach_high, 0.0))
