@@ -8,7 +8,7 @@ from jaco_hand_teleop.detection.detector_config import DetectorConfig
 from jaco_hand_teleop.detection.hand_parts import HandParts
 from jaco_hand_teleop.detection.palm_pose import PalmPose, hand_points
 
-MAX_POINTS = 1500        # the reach is measured on about this many sub-sampled hand points
+MAX_POINTS = 500        # the reach is measured on about this many sub-sampled hand points
 REACH_PERCENTILE = 99.0  # robust "farthest point" (single noisy pixels do not count)
 MAX_REACH = 0.22         # [m] points farther from the palm centre than this belong to something else
 

@@ -10,7 +10,7 @@ from jaco_hand_teleop.detection.detector_config import DetectorConfig
 from jaco_hand_teleop.detection.hand_parts import HandParts
 
 PLANE_DISC = 0.8          # [palm radii] disc of points used for the plane fit
-MAX_FIT_POINTS = 600      # the plane fit sub-samples to about this many points
+MAX_FIT_POINTS = 300      # the plane fit sub-samples to about this many points
 MIN_DIRECTION_PIXELS = 20  # [image px] smaller forearm / finger areas give no direction cue
 FIST_TRUST = 0.5         # orientation confidence factor of a fist (roll about the x axis not observed)
 DIRECTION_TRUST = {"forearm": 1.0, "fingers": 0.6, "none": 0.0}  # how far each x-axis cue is trusted
