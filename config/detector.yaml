@@ -21,7 +21,7 @@ hand_detector:
   finger_width_ratio: 0.5   # [palm radii] thinner parts are fingers
   forearm_distance_ratio: 1.7  # [palm radii] thick parts farther than this are forearm
   hand_reach_ratio: 3.6     # [palm radii] the hand is looked at within this distance of the palm centre
-  open_reach: 0.0918         # [m] reach beyond the palm centre above which the hand is open
+  open_reach: 0.0932        # [m] reach beyond the palm centre above which the hand is open
   open_reach_scale: 0.01    # [m] reach margin that gives 73 % confidence
   # Calibrated with bench/calibrate_detector.py (seeds 7 and 8, not the benchmark's seed): the palm centre lies
   # behind the mean visible point of the palm disc, along the viewing ray (half the palm's thickness; for a fist

@@ -40,7 +40,7 @@ class DetectorConfig:
                                           doc="thick parts farther than this many palm radii are forearm")
     hand_reach_ratio: float = param(3.6, low=1.5, high=8.0,
                                     doc="fingers are looked for within this many palm radii of the centre")
-    open_reach: float = param(0.0918, unit="m", low=0.0, high=0.5,
+    open_reach: float = param(0.0932, unit="m", low=0.0, high=0.5,
                               doc="hand reaching farther than this beyond the palm centre is open")
     open_reach_scale: float = param(0.01, unit="m", low=0.0001, high=0.2,
                                     doc="reach distance from the threshold that gives 73 % confidence")
