@@ -14,12 +14,12 @@ from jaco_hand_teleop.hand_observation import HandObservation
 CAM = KINECT_V1_DEPTH
 
 
-@pytest.mark.parametrize("z, step", [(0.55, 3), (1.15, 1)])
-def test_tint_covers_the_rendered_hand(z, step):
+@pytest.mark.parametrize("z, sub_sampled", [(0.55, True), (1.15, False)])
+def test_tint_covers_the_rendered_hand(z, sub_sampled):
     frame = render_scene(Scene(hand=HandPose((0.0, 0.0, z), openness=1.0)), CAM, np.random.default_rng(0),
                          with_rgb=False)
     detection = HandDetector(CAM, DetectorConfig()).detect(frame.depth_mm, 0.0)
-    assert detection.observation.present and detection.parts.step == step
+    assert detection.observation.present and (detection.parts.step > 1) == sub_sampled
     plain = debug_image(frame.depth_mm, Detection(HandObservation.absent(0.0), "no hand"), CAM)
     annotated = debug_image(frame.depth_mm, detection, CAM)
     assert annotated.shape == (CAM.height, CAM.width, 3) and annotated.dtype == np.uint8

@@ -14,7 +14,7 @@ BORDER_PAD = 64        # [image px] how far a silhouette cut by the image border
 CENTRE_RIDGE = 0.95    # pixels within this fraction of the largest palm radius average into the centre
 SURFACE_DISC = 0.5     # [palm radii] disc whose median depth is the palm surface depth
 NO_DEPTH = 1e3          # [m] stands for "no coarse neighbour" when looking for the nearest one
-PALM_SAMPLES = 12      # [crop px] the crop is sampled so that the palm radius spans at least this many pixels
+PALM_SAMPLES = 16      # [crop px] the crop is sampled so that the palm radius spans at least this many pixels
 
 
 @dataclass(frozen=True)
