@@ -4,33 +4,78 @@
 
 For every frame where the detector finds the hand it measures how far the true palm centre lies behind the mean
 visible point of the detected palm disc along the viewing ray, and the hand's reach; it prints the median offsets
-of open hands and fists and the reach threshold that best separates them, as YAML lines for config/detector.yaml. The benchmark (bench_detector.py) uses seed 2026, which this tool refuses."""
+of open hands and fists and the reach threshold that best separates them, as YAML lines for config/detector.yaml.
+It also fits the palm choice weights (palm_choice_*): on the nearest candidate silhouette that has a palm
+hypothesis within GOOD_PALM of the true palm (laterally), a conditional logit makes the good hypotheses win. The benchmark (bench_detector.py) uses seed 2026, which this tool refuses."""
 import argparse
 import os
 
 import cv2
 import numpy as np
+from scipy.optimize import minimize
 
 from jaco_hand_teleop.camera.hand_scene import random_scene
 from jaco_hand_teleop.camera.intrinsics import KINECT_V1_DEPTH
 from jaco_hand_teleop.camera.renderer import render_scene
 from jaco_hand_teleop.config_loading import load_config, load_yaml_section
+from jaco_hand_teleop.detection.candidate_segmentation import find_candidates
+from jaco_hand_teleop.detection.depth_image import prepare_depth
 from jaco_hand_teleop.detection.detector_config import DetectorConfig
-from jaco_hand_teleop.detection.hand_detector import HandDetector
+from jaco_hand_teleop.detection.hand_detector import MAX_REFINED, HandDetector
+from jaco_hand_teleop.detection.palm_choice import choice_weights
 
 CONFIG = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "config", "detector.yaml")
 BENCH_SEED = 2026
 WRONG_OBJECT = 0.06  # [m] detections farther than this from the truth are not the hand: left out
+GOOD_PALM = 0.02     # [m] palm hypotheses laterally nearer than this to the true palm centre are right
+RIDGE = 0.01         # L2 penalty of the palm choice fit (weights in the units of choice_weights)
+
+
+def palm_choice_group(depth_mm: np.ndarray, truth, cfg: DetectorConfig):
+    """(cues N x 3, good N bools) of the nearest candidate with a palm hypothesis near the true palm, or None."""
+    cam = KINECT_V1_DEPTH
+    image = prepare_depth(depth_mm, cam.width, cam.height, cfg.coarse_step, cfg.min_range, cfg.max_range)
+    u, v = cam.project(truth.position)
+    for candidate in find_candidates(image, cam.fx, cam.fy, cfg)[:MAX_REFINED]:
+        h = candidate.hypotheses
+        lateral = np.hypot(h.cols * image.step - u, h.rows * image.step - v) * truth.position[2] / cam.fx
+        if (lateral < GOOD_PALM).any():
+            return h.cues, lateral < GOOD_PALM
+    return None
+
+
+def fit_palm_choice(groups) -> np.ndarray:
+    """Weights (as choice_weights) maximising the softmax probability of the good hypotheses in each group."""
+    def loss(w):
+        total, grad = RIDGE * w @ w, 2 * RIDGE * w
+        for cues, good in groups:
+            score = cues @ w
+            p = np.exp(score - score.max())
+            p /= p.sum()
+            p_good = p[good].sum()
+            total -= np.log(p_good)
+            grad -= (np.where(good, p, 0) / p_good - p) @ cues
+        return total, grad
+    return minimize(loss, np.zeros(3), jac=True, method="L-BFGS-B").x
+
+
+def choice_accuracy(groups, weights: np.ndarray) -> float:
+    """Share of groups whose best scored hypothesis is a good one."""
+    return float(np.mean([good[np.argmax(cues @ weights)] for cues, good in groups]))
 
 
 def measure(seeds, frames: int, cfg: DetectorConfig):
-    """Per detected hand: (is_open truth, offset along the viewing ray [m], reach [m])."""
+    """Per detected hand: (is_open truth, offset along the viewing ray [m], reach [m]); palm choice groups."""
     detector = HandDetector(KINECT_V1_DEPTH, cfg)
-    rows = []
+    rows, groups = [], []
     for seed in seeds:
         rng = np.random.default_rng(seed)
         for _ in range(frames):
             frame = render_scene(random_scene(rng), KINECT_V1_DEPTH, rng, with_rgb=False)
+            if frame.truth.present:
+                group = palm_choice_group(frame.depth_mm, frame.truth, cfg)
+                if group is not None:
+                    groups.append(group)
             detector.reset()
             det = detector.detect(frame.depth_mm, 0.0)
             truth = frame.truth
@@ -41,7 +86,7 @@ def measure(seeds, frames: int, cfg: DetectorConfig):
             centroid = det.pose.disc_centroid
             offset = float((truth.position - centroid) @ centroid) / float(np.linalg.norm(centroid))
             rows.append((truth.is_open, offset, det.openness.reach))
-    return np.array(rows, float)
+    return np.array(rows, float), groups
 
 
 def best_threshold(reach: np.ndarray, is_open: np.ndarray) -> float:
@@ -60,7 +105,7 @@ def main():
         parser.error(f"seed {BENCH_SEED} is the benchmark's: calibrate on other seeds")
     cv2.setNumThreads(1)
     cfg = load_config(DetectorConfig, load_yaml_section(CONFIG, "hand_detector"), section="hand_detector")
-    rows = measure(args.seeds, args.frames, cfg)
+    rows, groups = measure(args.seeds, args.frames, cfg)
     is_open = rows[:, 0] > 0.5
     print(f"{len(rows)} hands found within {1000 * WRONG_OBJECT:.0f} mm ({np.count_nonzero(is_open)} open)")
     for name, select in (("open", is_open), ("closed", ~is_open)):
@@ -68,6 +113,11 @@ def main():
     threshold = best_threshold(rows[:, 2], is_open)
     accuracy = np.mean((rows[:, 2] > threshold) == is_open)
     print(f"  open_reach: {threshold:.4f}   # {100 * accuracy:.1f} % of these hands classified right")
+    weights = fit_palm_choice(groups)
+    print(f"palm choice on {len(groups)} silhouettes with a good hypothesis: {100 * choice_accuracy(groups, choice_weights(cfg)):.1f} %"
+          f" right with the configured weights, {100 * choice_accuracy(groups, weights):.1f} % with these:")
+    for name, value in zip(("prior", "depth", "height"), weights * (1, -1, -1)):
+        print(f"  palm_choice_{name}: {value:.2f}")
 
 
 if __name__ == "__main__":

@@ -10,6 +10,7 @@ import numpy as np
 from jaco_hand_teleop.detection.depth_image import DepthImage
 from jaco_hand_teleop.detection.detector_config import DetectorConfig
 from jaco_hand_teleop.detection.outline_distance import outline_distance
+from jaco_hand_teleop.detection.palm_choice import PalmHypotheses, palm_hypotheses, palm_peak
 
 MIN_PIXELS = 4           # [coarse px] smaller components are noise
 NEAR_PERCENTILE = 0.03   # share of a component's pixels allowed in front of its "nearest" depth
@@ -31,6 +32,7 @@ class HandCandidate:
     palm_radius: float              # [m] inscribed radius of the palm (coarse estimate)
     radius_px: float                # [coarse px] the same radius in pixels
     centre: Tuple[int, int]         # (row, col) [coarse px] of the palm's inscribed disc
+    hypotheses: PalmHypotheses      # where else the palm could be (rows, cols [coarse px] in the image)
 
 
 def split_at_depth_jumps(depth: np.ndarray, jump_base: float, jump_per_m2: float) -> np.ndarray:
@@ -54,29 +56,6 @@ def split_at_depth_jumps(depth: np.ndarray, jump_base: float, jump_per_m2: float
             keep[:, 1:] &= ~(jump & (step > 0))
             keep[:, :-1] &= ~(jump & (step < 0))
     return keep
-
-
-def palm_peak(radius: np.ndarray, metres_per_px: np.ndarray, cfg: DetectorConfig) -> Tuple[int, int]:
-    """(row, col) of the palm's inscribed-disc centre, given each pixel's inscribed ``radius`` [m] in the
-    silhouette of a hand + arm and the size ``metres_per_px`` [m] of each pixel (0 outside).
-
-    Radii are compared in metres, not pixels, so that a forearm pointing at the camera does not win by being
-    nearer. With ``cfg.arm_prior`` "below" (the hand is raised: the arm leaves it downwards in the image) it is
-    the widest point within ``cfg.palm_search_radius`` of the topmost part thicker than ``cfg.thick_radius``
-    (fingers are thinner, so that is the top of the palm or fist, never the arm); with "none", the widest point
-    of the whole object, which the thicker upper arm can win."""
-    if cfg.arm_prior == "below":
-        thick_rows = np.nonzero((radius >= cfg.thick_radius).any(axis=1))[0]
-        if thick_rows.size:
-            top = int(thick_rows[0])
-            top_col = int(np.argmax(radius[top]))
-            reach = cfg.palm_search_radius / metres_per_px[top, top_col]
-            rows, cols = np.ogrid[:radius.shape[0], :radius.shape[1]]
-            near_top = (rows - top) ** 2 + (cols - top_col) ** 2 <= reach * reach
-            flat = int(np.argmax(np.where(near_top, radius, 0)))
-            return divmod(flat, radius.shape[1])
-    flat = int(np.argmax(radius))
-    return divmod(flat, radius.shape[1])
 
 
 def fill_gaps(mask: np.ndarray, max_pixels: float) -> np.ndarray:
@@ -153,15 +132,19 @@ class _Evaluator:
             return []
         closed = fill_gaps(sub, MAX_HOLE / (self.length_scale * float(np.median(z))) ** 2)
         dist = outline_distance(closed, touches, BORDER_PAD)
-        metres_per_px = np.where(closed, cv2.dilate(np.where(sub, depth, 0), GAP_KERNEL), 0) * np.float32(self.length_scale)
+        surface = np.where(closed, cv2.dilate(np.where(sub, depth, 0), GAP_KERNEL), 0)
+        metres_per_px = surface * np.float32(self.length_scale)
         radius_m = dist * metres_per_px
-        row, col = palm_peak(radius_m, metres_per_px, self.cfg)
+        local = palm_hypotheses(radius_m, metres_per_px, surface, self.cfg)
+        row, col = palm_peak(local, self.cfg)
         radius = float(radius_m[row, col])
         if not self.cfg.min_palm_radius <= radius <= self.cfg.max_palm_radius:
             return []
         full_box = (box[0] + wr0, box[1] + wc0, box[2] + wr0, box[3] + wc0)
+        hypotheses = PalmHypotheses(rows=local.rows + full_box[0], cols=local.cols + full_box[1], cues=local.cues)
         return [HandCandidate(box=full_box, mask=sub, near=near, far=float(z.max()), area=area,
-                              palm_radius=radius, radius_px=float(dist[row, col]), centre=(full_box[0] + int(row), full_box[1] + int(col)))]
+                              palm_radius=radius, radius_px=float(dist[row, col]),
+                              centre=(full_box[0] + int(row), full_box[1] + int(col)), hypotheses=hypotheses)]
 
 
 def find_candidates(image: DepthImage, fx: float, fy: float, cfg: DetectorConfig,
