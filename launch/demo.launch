@@ -29,5 +29,7 @@
         if="$(arg session_report)">
     <param name="duration" value="$(arg duration)"/>
     <param name="report" value="$(arg report)"/>
+    <!-- the scripted routine's pick is laid out for tracking; in joystick mode the report does not require it -->
+    <param name="require_pick" value="$(eval mode == 'tracking')"/>
   </node>
 </launch>
