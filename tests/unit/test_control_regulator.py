@@ -119,6 +119,15 @@ def test_nan_input_never_gives_nan_output(jaco, bad):
     assert not out.joint_velocity.any()   # and it came to a stop
 
 
+def test_missing_joint_state_is_idle_at_start_and_an_error_later(jaco):
+    reg = Regulator(jaco, load_config(RegulatorConfig, {}))
+    out = reg.step(None, hand(0.0), 0.0)
+    assert out.state == TeleopState.IDLE and "waiting" in out.message and not out.joint_velocity.any()
+    reg, q = engaged(jaco)
+    out = reg.step(None, hand(0.71), 0.71)
+    assert out.state == TeleopState.ERROR and np.all(np.isfinite(out.joint_velocity))
+
+
 def test_tool_speed_never_exceeds_the_cap(jaco):
     reg, q = engaged(jaco)
     for t in np.arange(0.7, 2.0, DT):

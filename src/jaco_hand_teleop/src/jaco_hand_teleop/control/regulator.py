@@ -67,6 +67,7 @@ class Regulator:
         self.gripper: Optional[float] = None
         self.manipulability = 0.0
         self._last_now: Optional[float] = None
+        self._had_joint_state = False
         self._last_stamp: Optional[float] = None
         self._palm: Optional[np.ndarray] = None
         self._palm_rotation: Optional[Rotation] = None
@@ -84,7 +85,10 @@ class Regulator:
         and the latest hand observation (None = none received yet)."""
         dt = self._advance_clock(now)
         if q is None:
-            return self._stop(TeleopState.ERROR, "no joint state", dt)
+            if not self._had_joint_state:   # start-up: nothing has moved yet, nothing is wrong yet
+                return self._stop(TeleopState.IDLE, "waiting for the first joint state", dt)
+            return self._stop(TeleopState.ERROR, "joint states stopped arriving or are stale", dt)
+        self._had_joint_state = True
         q = np.asarray(q, float).ravel()
         if q.shape != (self.chain.dof,) or not np.all(np.isfinite(q)):
             return self._stop(TeleopState.ERROR, f"unusable joint state (need {self.chain.dof} finite values)", dt)
