@@ -3,10 +3,12 @@
     python3 bench/calibrate_detector.py [--seeds 7 8] [--frames 500]
 
 For every frame where the detector finds the hand it measures how far the true palm centre lies behind the mean
-visible point of the detected palm disc along the viewing ray, and the hand's reach; it prints the median offsets
-of open hands and fists and the reach threshold that best separates them, as YAML lines for config/detector.yaml.
-It also fits the palm choice weights (palm_choice_*): on the nearest candidate silhouette that has a palm
-hypothesis within GOOD_PALM of the true palm (laterally), a conditional logit makes the good hypotheses win. The benchmark (bench_detector.py) uses seed 2026, which this tool refuses."""
+visible point of the detected palm disc along the viewing ray, and the hand's reach; it prints the median offset
+of open hands, the least-squares offset of fists with its fist_front_weight (see palm_centre in hand_detector.py)
+and the reach threshold that best separates open from closed, as YAML lines for config/detector.yaml. It also
+fits the palm choice weights (palm_choice_*): on the nearest candidate silhouette that has a palm hypothesis
+within GOOD_PALM of the true palm (laterally), a conditional logit makes the good hypotheses win. The benchmark
+(bench_detector.py) uses seed 2026, which this tool refuses."""
 import argparse
 import os
 
@@ -85,7 +87,7 @@ def measure(seeds, frames: int, cfg: DetectorConfig):
                 continue
             centroid = det.pose.disc_centroid
             offset = float((truth.position - centroid) @ centroid) / float(np.linalg.norm(centroid))
-            rows.append((truth.is_open, offset, det.openness.reach))
+            rows.append((truth.is_open, offset, det.openness.reach, det.pose.front_gap))
     return np.array(rows, float), groups
 
 
@@ -108,8 +110,11 @@ def main():
     rows, groups = measure(args.seeds, args.frames, cfg)
     is_open = rows[:, 0] > 0.5
     print(f"{len(rows)} hands found within {1000 * WRONG_OBJECT:.0f} mm ({np.count_nonzero(is_open)} open)")
-    for name, select in (("open", is_open), ("closed", ~is_open)):
-        print(f"  palm_offset_{name}: {np.median(rows[select, 1]):.4f}")
+    print(f"  palm_offset_open: {np.median(rows[is_open, 1]):.4f}")
+    fists = rows[~is_open]
+    (offset, weight), *_ = np.linalg.lstsq(np.column_stack((np.ones(len(fists)), -fists[:, 3])), fists[:, 1],
+                                           rcond=None)
+    print(f"  palm_offset_closed: {offset:.4f}\n  fist_front_weight: {weight:.3f}")
     threshold = best_threshold(rows[:, 2], is_open)
     accuracy = np.mean((rows[:, 2] > threshold) == is_open)
     print(f"  open_reach: {threshold:.4f}   # {100 * accuracy:.1f} % of these hands classified right")

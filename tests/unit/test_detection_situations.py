@@ -122,3 +122,11 @@ def test_tracking_follows_a_moving_hand_and_recovers_after_a_jump():
     truth, det = _detect(Scene(hand=HandPose((-0.3, 0.1, 1.0))), seed=9, detector=detector, stamp=5 / 30.0)
     assert det.observation.present and not det.tracked
     assert np.linalg.norm(det.observation.position - truth.position) < 0.015
+
+
+@pytest.mark.parametrize("pitch_deg", [-35.0, 0.0, 35.0])
+def test_fist_turned_towards_or_away_from_the_camera_keeps_its_depth(pitch_deg):
+    """The palm centre stays the same distance behind the curled fingers' front, so the depth follows the turn."""
+    truth, det = _detect(Scene(hand=HandPose((0.0, -0.05, 0.8), _tilted(pitch_deg, 0.0, 0.0), openness=0.0)))
+    assert det.observation.present
+    assert abs(det.observation.position[2] - truth.position[2]) < 0.02  # a fixed offset is 36 mm off at +35 deg

@@ -44,8 +44,10 @@ def _hand_confidence(palm_radius: float, cfg: DetectorConfig) -> float:
 
 def palm_centre(pose: PalmPose, is_open: bool, cfg: DetectorConfig) -> np.ndarray:
     """Palm centre [m]: the mean visible point of the palm disc moved away from the camera along its viewing ray
-    by the calibrated offset of an open hand or a fist (independent of the estimated orientation)."""
-    offset = cfg.palm_offset_open if is_open else cfg.palm_offset_closed
+    by the calibrated offset of an open hand or a fist (independent of the estimated orientation). A fist's
+    offset shrinks by ``cfg.fist_front_weight`` times the disc's depth behind the fist's nearest part: the palm
+    centre keeps its distance behind the curled fingers' front, however the fist is turned."""
+    offset = cfg.palm_offset_open if is_open else cfg.palm_offset_closed - cfg.fist_front_weight * pose.front_gap
     ray = pose.disc_centroid / np.linalg.norm(pose.disc_centroid)
     return pose.disc_centroid + offset * ray
 

@@ -10,6 +10,8 @@ from jaco_hand_teleop.detection.detector_config import DetectorConfig
 from jaco_hand_teleop.detection.hand_parts import HandParts
 
 PLANE_DISC = 0.8          # [palm radii] disc of points used for the plane fit
+FRONT_DISC = 1.5          # [palm radii] hand (not forearm) points within this give the hand's front depth
+FRONT_PERCENTILE = 3.0    # robust "nearest point" of the hand (single noisy pixels do not count)
 MAX_FIT_POINTS = 300      # the plane fit sub-samples to about this many points
 MIN_DIRECTION_PIXELS = 20  # [image px] smaller forearm / finger areas give no direction cue
 FIST_TRUST = 0.5         # orientation confidence factor of a fist (roll about the x axis not observed)
@@ -22,6 +24,7 @@ class PalmPose:
 
     surface_point: np.ndarray  # [m] palm (or fist) surface point seen at the palm centre pixel
     disc_centroid: np.ndarray  # [m] mean of the visible points of the palm disc (the surface point if none)
+    front_gap: float          # [m] disc centroid behind the hand's nearest part (within FRONT_DISC), along its ray
     orientation: np.ndarray   # quaternion (x, y, z, w): z = palm normal towards the camera, x = to the fingers
     normal: np.ndarray        # unit palm normal (the orientation's z axis)
     finger_axis: np.ndarray   # unit vector towards the middle finger (the orientation's x axis)
@@ -53,6 +56,10 @@ def estimate_palm_pose(parts: HandParts, intrinsics: CameraIntrinsics, cfg: Dete
         _, singular, vt = np.linalg.svd(centred, full_matrices=False)
         normal = vt[2] if vt[2][2] < 0 else -vt[2]
         rms = float(singular[2] / np.sqrt(disc.shape[0]))
+    ray = centroid / np.linalg.norm(centroid)
+    front = hand_points(parts, (parts.radial <= FRONT_DISC) & parts.mask & ~parts.forearm, intrinsics,
+                        MAX_FIT_POINTS) @ ray
+    front_gap = float(centroid @ ray - np.percentile(front, FRONT_PERCENTILE)) if front.size else 0.0
     cue, direction = "none", np.array([0.0, -1.0, 0.0])
     for name, select, sign in (("forearm", parts.forearm, -1.0), ("fingers", parts.fingers, 1.0)):
         if np.count_nonzero(select) * parts.step ** 2 >= MIN_DIRECTION_PIXELS:
@@ -65,7 +72,7 @@ def estimate_palm_pose(parts: HandParts, intrinsics: CameraIntrinsics, cfg: Dete
         direction = x_axis
     x_axis /= np.linalg.norm(x_axis)
     plane_confidence = 1.0 / (1.0 + (rms / cfg.plane_rms_scale) ** 2)
-    return PalmPose(surface_point=surface_point, disc_centroid=centroid, finger_axis=x_axis,
+    return PalmPose(surface_point=surface_point, disc_centroid=centroid, front_gap=front_gap, finger_axis=x_axis,
                     orientation=_quaternion(x_axis, normal), normal=normal,
                     confidence=float(plane_confidence * DIRECTION_TRUST[cue]), plane_rms=rms, direction_cue=cue,
                     hand_direction=direction / np.linalg.norm(direction), pixel=(int(round(u)), int(round(v))))
