@@ -23,9 +23,11 @@ def top_of_hand(radius: np.ndarray, metres_per_px: np.ndarray, cfg: DetectorConf
             top = int(thick_rows[0])
             top_col = int(np.argmax(radius[top]))
             reach = cfg.palm_search_radius / metres_per_px[top, top_col]
-            rows, cols = np.ogrid[:radius.shape[0], :radius.shape[1]]
-            near_top = (rows - top) ** 2 + (cols - top_col) ** 2 <= reach * reach
-            return divmod(int(np.argmax(np.where(near_top, radius, 0))), radius.shape[1])
+            below = radius[top:top + int(reach) + 1]  # rows above the top are thinner: they never win
+            rows, cols = np.ogrid[:below.shape[0], :below.shape[1]]
+            near_top = rows ** 2 + (cols - top_col) ** 2 <= reach * reach
+            row, col = divmod(int(np.argmax(np.where(near_top, below, 0))), below.shape[1])
+            return top + row, col
     return divmod(int(np.argmax(radius)), radius.shape[1])
 
 
@@ -35,11 +37,12 @@ def width_maxima(radius: np.ndarray, metres_per_px: np.ndarray, min_radius: floa
     peaks = (radius >= min_radius) & (radius >= cv2.dilate(radius, PEAK_KERNEL))
     rows, cols = np.nonzero(peaks)
     order = np.argsort(-radius[rows, cols], kind="stable")[:MAX_PEAKS]
+    rows, cols = rows[order], cols[order]
+    spacings = (PEAK_SPACING * radius[rows, cols] / metres_per_px[rows, cols]) ** 2
     kept: List[Tuple[int, int]] = []
-    for row, col in zip(rows[order], cols[order]):
-        spacing = PEAK_SPACING * radius[row, col] / metres_per_px[row, col]
-        if all((row - r) ** 2 + (col - c) ** 2 > spacing * spacing for r, c in kept):
-            kept.append((int(row), int(col)))
+    for row, col, spacing in zip(rows.tolist(), cols.tolist(), spacings.tolist()):  # plain numbers: faster
+        if all((row - r) ** 2 + (col - c) ** 2 > spacing for r, c in kept):
+            kept.append((row, col))
     return kept
 
 
@@ -61,10 +64,12 @@ def palm_hypotheses(radius: np.ndarray, metres_per_px: np.ndarray, depth: np.nda
     peaks = width_maxima(radius, metres_per_px, cfg.min_palm_radius)
     if prior not in peaks:
         peaks.append(prior)
-    rows, cols = (np.array(v, int) for v in zip(*peaks))
-    top = int(np.argmax((radius > 0).any(axis=1)))
-    cues = np.column_stack(((rows == prior[0]) & (cols == prior[1]), depth[rows, cols] - depth[depth > 0].min(),
-                            (rows - top) * metres_per_px[rows, cols])).astype(float)
+    rows, cols = np.array(peaks).T
+    top = int(np.argmax(radius.any(axis=1)))  # radius >= 0
+    cues = np.empty((rows.size, 3))
+    cues[:, 0] = (rows == prior[0]) & (cols == prior[1])
+    cues[:, 1] = depth[rows, cols] - depth[depth > 0].min()
+    cues[:, 2] = (rows - top) * metres_per_px[rows, cols]
     return PalmHypotheses(rows=rows, cols=cols, cues=cues)
 
 
