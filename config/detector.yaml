@@ -31,7 +31,7 @@ hand_detector:
   # behind the mean visible point of the palm disc, along the viewing ray (half the palm's thickness; for a fist
   # also the curled fingers in front of it). The baseline detector adds palm_offset_open to its depth.
   palm_offset_open: 0.0173   # [m] open hand
-  palm_offset_closed: 0.0583 # [m] fist, less fist_front_weight times the disc's depth behind the fist's front
+  palm_offset_closed: 0.0584 # [m] fist, less fist_front_weight times the disc's depth behind the fist's front
   fist_front_weight: 0.875  # [0..1.5] (the palm centre keeps its distance behind the curled fingers)
   plane_rms_scale: 0.006    # [m] plane-fit residual at which orientation confidence halves
   track_window: 0.25        # [m] half-width of the search window around the predicted hand

@@ -52,7 +52,7 @@ class DetectorConfig:
                                     doc="reach distance from the threshold that gives 73 % confidence")
     palm_offset_open: float = param(0.0173, unit="m", low=-0.1, high=0.1,
                                     doc="palm centre behind the palm disc's visible surface along the viewing ray, open")
-    palm_offset_closed: float = param(0.0583, unit="m", low=-0.1, high=0.1,
+    palm_offset_closed: float = param(0.0584, unit="m", low=-0.1, high=0.1,
                                       doc="palm centre behind the palm disc's visible surface along the viewing ray, fist")
     fist_front_weight: float = param(0.875, low=0.0, high=1.5,
                                      doc="share of the palm disc's depth behind a fist's front taken off its offset")

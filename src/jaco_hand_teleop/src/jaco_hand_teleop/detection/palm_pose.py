@@ -37,7 +37,12 @@ class PalmPose:
 
 def hand_points(parts: HandParts, select: np.ndarray, intrinsics: CameraIntrinsics, limit: int) -> np.ndarray:
     """Camera-frame points [m] (N x 3) of the selected pixels of ``parts`` that have a reading, sub-sampled to ~limit."""
-    rows, cols = np.nonzero(select & (parts.depth > 0))
+    return _pixel_points(parts, *np.nonzero(select & (parts.depth > 0)), intrinsics, limit)
+
+
+def _pixel_points(parts: HandParts, rows: np.ndarray, cols: np.ndarray, intrinsics: CameraIntrinsics,
+                  limit: int) -> np.ndarray:
+    """Camera-frame points [m] (N x 3) of crop pixels (``rows``, ``cols``) with a reading, sub-sampled to ~limit."""
     stride = max(1, rows.size // limit)
     rows, cols = rows[::stride], cols[::stride]
     return intrinsics.back_project(*parts.image_pixels(rows, cols), parts.depth[rows, cols])
@@ -47,7 +52,9 @@ def estimate_palm_pose(parts: HandParts, intrinsics: CameraIntrinsics, cfg: Dete
     """The palm's surface point and orientation seen by the camera ``intrinsics``."""
     u, v = parts.image_pixels(parts.centre[0], parts.centre[1])
     surface_point = intrinsics.back_project(u, v, parts.surface_depth)
-    disc = hand_points(parts, (parts.radial <= PLANE_DISC) & parts.mask, intrinsics, MAX_FIT_POINTS)
+    rows, cols = np.nonzero((parts.radial <= FRONT_DISC) & parts.mask & ~parts.forearm & (parts.depth > 0))
+    in_disc = parts.radial[rows, cols] <= PLANE_DISC
+    disc = _pixel_points(parts, rows[in_disc], cols[in_disc], intrinsics, MAX_FIT_POINTS)
     normal = np.array([0.0, 0.0, -1.0])
     rms = np.inf
     centroid = disc.mean(axis=0) if disc.shape[0] else surface_point
@@ -57,9 +64,9 @@ def estimate_palm_pose(parts: HandParts, intrinsics: CameraIntrinsics, cfg: Dete
         normal = vt[2] if vt[2][2] < 0 else -vt[2]
         rms = float(singular[2] / np.sqrt(disc.shape[0]))
     ray = centroid / np.linalg.norm(centroid)
-    front = hand_points(parts, (parts.radial <= FRONT_DISC) & parts.mask & ~parts.forearm, intrinsics,
-                        MAX_FIT_POINTS) @ ray
-    front_gap = float(centroid @ ray - np.percentile(front, FRONT_PERCENTILE)) if front.size else 0.0
+    front = _pixel_points(parts, rows, cols, intrinsics, MAX_FIT_POINTS) @ ray
+    k = int(FRONT_PERCENTILE / 100.0 * (front.size - 1))
+    front_gap = float(centroid @ ray - np.partition(front, k)[k]) if front.size else 0.0
     cue, direction = "none", np.array([0.0, -1.0, 0.0])
     for name, select, sign in (("forearm", parts.forearm, -1.0), ("fingers", parts.fingers, 1.0)):
         if np.count_nonzero(select) * parts.step ** 2 >= MIN_DIRECTION_PIXELS:
