@@ -55,7 +55,7 @@ test: build
 	@$(ENV) && python3 -m pytest -q tests/unit && bash tests/integration/run.sh
 
 bench: build
-	@$(ENV) && for b in bench/*.py; do echo "== $$b"; python3 $$b || exit 1; done
+	@$(ENV) && for b in bench/bench_*.py; do echo "== $$b"; python3 $$b || exit 1; done
 
 clean:
 	rm -rf build devel .make .venv .catkin_make.log
