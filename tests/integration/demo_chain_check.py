@@ -57,7 +57,14 @@ class DemoChain(unittest.TestCase):
         # palm +x (optical, the user's right) by `amplitude` out and back: tool along base -y by scale x amplitude
         expected = scale * amplitude
         self.assertAlmostEqual(-moved[:, 1].min(), expected, delta=0.35 * expected)
-        self.assertLess(np.abs(moved[:, [0, 2]]).max(), 0.3 * expected, "the tool strayed off the y axis")
+        # off the y axis only the detector's noise (palm error p90 ~15 mm, x 0.5) moves the tool: a wrong axis
+        # mapping would put the whole excursion there
+        off_axis = np.linalg.norm(moved[:, [0, 2]], axis=1)
+        rospy.loginfo("demo_chain: %d/%d hands found, palm error median %.1f mm; tool -y peak %.1f mm (expected "
+                      "%.1f), off-axis p90 %.1f mm, max %.1f mm", len(found), len(shown), 1e3 * np.median(errors),
+                      -1e3 * moved[:, 1].min(), 1e3 * expected, 1e3 * np.percentile(off_axis, 90),
+                      1e3 * off_axis.max())
+        self.assertLess(np.percentile(off_axis, 90), 0.5 * expected, "the tool strayed off the y axis")
 
 
 if __name__ == "__main__":
