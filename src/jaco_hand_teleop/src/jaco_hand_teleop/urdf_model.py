@@ -50,10 +50,6 @@ class UrdfModel:
     links: Tuple[str, ...]
     joints: "OrderedDict[str, UrdfJoint]"
 
-    def parent_joint(self, link: str):
-        """The joint whose child is ``link``, or None for the root link."""
-        return self._parent_joints().get(link)
-
     def _parent_joints(self) -> Dict[str, UrdfJoint]:
         return {j.child: j for j in self.joints.values()}
 
