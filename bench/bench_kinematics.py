@@ -12,7 +12,7 @@ import time
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests", "unit"))
-from test_kinematics_jaco_dh import MODELS, dh_fk, rotation_angle  # noqa: E402  (the independent reference)
+from kinematics_reference import MODELS, dh_fk, fd_jacobian, rotation_angle  # noqa: E402  (independent)
 
 from jaco_description.model_paths import BASE_LINK, TIP_LINK, urdf_path  # noqa: E402
 from jaco_hand_teleop.kinematic_chain import KinematicChain  # noqa: E402
@@ -41,14 +41,7 @@ def main():
             ref, got = dh_fk(rows, theta(q)), chain.fk(q)
             p_err.append(np.linalg.norm(ref[:3, 3] - got[:3, 3]))
             r_err.append(rotation_angle(got[:3, :3].T @ ref[:3, :3]))
-            jac, h = chain.jacobian(q), 1e-6
-            for j in range(6):
-                dq = np.zeros(6)
-                dq[j] = h
-                plus, minus = chain.fk(q + dq), chain.fk(q - dq)
-                skew = (plus[:3, :3] - minus[:3, :3]) / (2 * h) @ got[:3, :3].T
-                fd = np.concatenate([(plus[:3, 3] - minus[:3, 3]) / (2 * h), [skew[2, 1], skew[0, 2], skew[1, 0]]])
-                j_err.append(np.abs(jac[:, j] - fd).max())
+            j_err.append(float(np.abs(chain.jacobian(q) - fd_jacobian(chain, q)).max()))
         print(f"{variant}: FK vs Kinova DH over 500 random q: max position error {max(p_err):.2e} m, "
               f"max rotation error {max(r_err):.2e} rad; Jacobian vs finite differences: max {max(j_err):.2e}")
         fk_med, fk_p99 = timed(chain.fk, qs)

@@ -6,6 +6,7 @@ import pytest
 
 from jaco_hand_teleop.errors import ModelError
 from jaco_hand_teleop.kinematic_chain import KinematicChain
+from kinematics_reference import fd_jacobian
 
 
 def urdf(joints, name="test_arm"):
@@ -65,17 +66,6 @@ def seven_dof():
              ("revolute", "-0.0825 0.384 0", "-1.5708 0 0", "0 0 1"), ("revolute", "0 0 0", "1.5708 0 0", "0 0 1"),
              ("revolute", "0.088 0 0", "1.5708 0 0", "0 0 1")]
     return urdf([(k, x, r, a, -2.8, 2.8) for k, x, r, a in specs], name="arm7")
-
-
-def fd_jacobian(chain, q, h=1e-6):
-    cols = []
-    for j in range(chain.dof):
-        dq = np.zeros(chain.dof)
-        dq[j] = h
-        plus, minus = chain.fk(q + dq), chain.fk(q - dq)
-        skew = (plus[:3, :3] - minus[:3, :3]) / (2 * h) @ chain.fk(q)[:3, :3].T
-        cols.append(np.concatenate([(plus[:3, 3] - minus[:3, 3]) / (2 * h), [skew[2, 1], skew[0, 2], skew[1, 0]]]))
-    return np.column_stack(cols)
 
 
 @pytest.mark.parametrize("text,tip", [(ARM3, "tool"), (seven_dof(), "tool")])
