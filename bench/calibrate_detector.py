@@ -10,6 +10,7 @@ fits the palm choice weights (palm_choice_*): on the nearest candidate silhouett
 within GOOD_PALM of the true palm (laterally), a conditional logit makes the good hypotheses win. The benchmark
 (bench_detector.py) uses seed 2026, which this tool refuses."""
 import argparse
+import itertools
 import os
 
 import cv2
@@ -38,7 +39,7 @@ def palm_choice_group(depth_mm: np.ndarray, truth, cfg: DetectorConfig):
     cam = KINECT_V1_DEPTH
     image = prepare_depth(depth_mm, cam.width, cam.height, cfg.coarse_step, cfg.min_range, cfg.max_range)
     u, v = cam.project(truth.position)
-    for candidate in find_candidates(image, cam.fx, cam.fy, cfg)[:MAX_REFINED]:
+    for candidate in itertools.islice(find_candidates(image, cam.fx, cam.fy, cfg), MAX_REFINED):
         h = candidate.hypotheses
         lateral = np.hypot(h.cols * image.step - u, h.rows * image.step - v) * truth.position[2] / cam.fx
         if (lateral < GOOD_PALM).any():

@@ -1,8 +1,10 @@
 """Hand candidates on the coarse depth image: objects separated at depth discontinuities, oversized ones (a hand
 joined to the body through the arm) cut to depth bands behind their nearest point, kept when their area and
 inscribed (palm) radius fit a hand."""
+import heapq
+import itertools
 from dataclasses import dataclass
-from typing import List, Optional, Tuple
+from typing import Iterator, List, Optional, Tuple
 
 import cv2
 import numpy as np
@@ -104,32 +106,44 @@ class _Evaluator:
         free = (outside == 0) | (outside > near + self.cfg.jump_base + self.cfg.jump_per_m2 * near * near)
         return float(np.count_nonzero(free)) / outside.size
 
-    def candidates(self, box: Tuple[int, int, int, int], sub: np.ndarray, split: bool) -> List[HandCandidate]:
-        """Candidates from one component; an oversized one is cut to depth bands when ``split``."""
-        depth = self.depth[box[0]:box[2], box[1]:box[3]]
-        z = depth[sub]
+    def measure(self, box: Tuple[int, int, int, int], sub: np.ndarray) -> Optional[Tuple[float, float, float]]:
+        """(area [m^2], near [m], nearest reading [m]) of a component, or None when it is too small or too far
+        to be the hand (the cheap tests, before any shape is looked at)."""
+        z = self.depth[box[0]:box[2], box[1]:box[3]][sub]
         area = float(np.dot(z, z)) * self.area_scale
         if area < self.cfg.min_hand_area:
-            return []
+            return None
         k = int(NEAR_PERCENTILE * (z.size - 1))
         near = float(np.partition(z, k)[k])
         if near > self.cfg.max_hand_distance:
-            return []
-        if area > self.cfg.max_hand_area:
-            if not split:
-                return []
-            for fraction in BAND_SHRINK:
-                band = sub & (depth <= near + fraction * self.cfg.hand_depth_band)
-                found = [c for part_box, part in self.components(band, box)
-                         for c in self.candidates(part_box, part, split=False)]
-                if found:
-                    return found
-            return []
+            return None
+        return area, near, float(z.min())
+
+    def bands(self, box: Tuple[int, int, int, int], sub: np.ndarray, near: float) -> List[HandCandidate]:
+        """Candidates of an oversized component (a hand joined to the body through the arm): its parts within
+        a depth band behind its ``near`` [m] point, the band narrowed until one of them fits a hand."""
+        depth = self.depth[box[0]:box[2], box[1]:box[3]]
+        for fraction in BAND_SHRINK:
+            band = sub & (depth <= near + fraction * self.cfg.hand_depth_band)
+            found = []
+            for part_box, part in self.components(band, box):
+                measured = self.measure(part_box, part)
+                if measured is not None and measured[0] <= self.cfg.max_hand_area:
+                    found.extend(c for c in [self.shape_candidate(part_box, part, *measured[:2])] if c is not None)
+            if found:
+                return found
+        return []
+
+    def shape_candidate(self, box: Tuple[int, int, int, int], sub: np.ndarray, area: float,
+                        near: float) -> Optional[HandCandidate]:
+        """The component as a candidate if it stands free of the scene and its palm radius fits a hand."""
         wr0, wc0 = self.offset
         touches = (box[0] + wr0 == 0, box[1] + wc0 == 0, box[2] + wr0 == self.shape[0],
                    box[3] + wc0 == self.shape[1])
         if self.free_outline(box, sub) < self.cfg.min_free_outline:
-            return []
+            return None
+        depth = self.depth[box[0]:box[2], box[1]:box[3]]
+        z = depth[sub]
         closed = fill_gaps(sub, MAX_HOLE / (self.length_scale * float(np.median(z))) ** 2)
         dist = outline_distance(closed, touches, BORDER_PAD)
         surface = np.where(closed, cv2.dilate(np.where(sub, depth, 0), GAP_KERNEL), 0)
@@ -139,19 +153,23 @@ class _Evaluator:
         row, col = palm_peak(local, self.cfg)
         radius = float(radius_m[row, col])
         if not self.cfg.min_palm_radius <= radius <= self.cfg.max_palm_radius:
-            return []
+            return None
         full_box = (box[0] + wr0, box[1] + wc0, box[2] + wr0, box[3] + wc0)
         hypotheses = PalmHypotheses(rows=local.rows + full_box[0], cols=local.cols + full_box[1], cues=local.cues)
-        return [HandCandidate(box=full_box, mask=sub, near=near, far=float(z.max()), area=area,
-                              palm_radius=radius, radius_px=float(dist[row, col]),
-                              centre=(full_box[0] + int(row), full_box[1] + int(col)), hypotheses=hypotheses)]
+        return HandCandidate(box=full_box, mask=sub, near=near, far=float(z.max()), area=area,
+                             palm_radius=radius, radius_px=float(dist[row, col]),
+                             centre=(full_box[0] + int(row), full_box[1] + int(col)), hypotheses=hypotheses)
 
 
 def find_candidates(image: DepthImage, fx: float, fy: float, cfg: DetectorConfig,
                     window: Optional[Tuple[int, int, int, int]] = None,
-                    depth_range: Optional[Tuple[float, float]] = None) -> List[HandCandidate]:
+                    depth_range: Optional[Tuple[float, float]] = None) -> Iterator[HandCandidate]:
     """Hand candidates, nearest first, in the coarse ``window`` (row0, col0, row1, col1) [coarse px; default the
-    whole image] restricted to ``depth_range`` (near, far) [m]; ``fx``, ``fy`` are the focal lengths [px]."""
+    whole image] restricted to ``depth_range`` (near, far) [m]; ``fx``, ``fy`` are the focal lengths [px].
+
+    Lazy: a component's shape is only examined when every nearer candidate has been taken, so a caller that
+    stops at the first hand pays for nothing behind it. An oversized component waits under its nearest reading
+    (no part of it can be nearer) and is cut into depth bands when its turn comes."""
     shape = image.coarse.shape
     r0, c0, r1, c1 = window if window is not None else (0, 0, shape[0], shape[1])
     depth = image.coarse[r0:r1, c0:c1]
@@ -159,6 +177,25 @@ def find_candidates(image: DepthImage, fx: float, fy: float, cfg: DetectorConfig
         depth = np.where((depth >= depth_range[0]) & (depth <= depth_range[1]), depth, np.float32(0))
     keep = split_at_depth_jumps(depth, cfg.jump_base, cfg.jump_per_m2)
     evaluator = _Evaluator(depth, (r0, c0), shape, image.step, fx, fy, cfg)
-    whole = (0, 0, depth.shape[0], depth.shape[1])
-    found = [c for box, sub in evaluator.components(keep, whole) for c in evaluator.candidates(box, sub, True)]
-    return sorted(found, key=lambda c: c.near)
+    queue = []  # (depth key [m], tie-break, kind, payload)
+    order = itertools.count()
+    for box, sub in evaluator.components(keep, (0, 0, depth.shape[0], depth.shape[1])):
+        measured = evaluator.measure(box, sub)
+        if measured is None:
+            continue
+        area, near, nearest = measured
+        if area > cfg.max_hand_area:
+            heapq.heappush(queue, (nearest, next(order), "oversized", (box, sub, near)))
+        else:
+            heapq.heappush(queue, (near, next(order), "component", (box, sub, area, near)))
+    while queue:
+        _, _, kind, payload = heapq.heappop(queue)
+        if kind == "oversized":
+            for candidate in evaluator.bands(*payload):
+                heapq.heappush(queue, (candidate.near, next(order), "candidate", candidate))
+        elif kind == "component":
+            candidate = evaluator.shape_candidate(*payload)
+            if candidate is not None:
+                yield candidate
+        else:
+            yield payload

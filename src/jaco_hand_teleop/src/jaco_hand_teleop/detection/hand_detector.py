@@ -1,7 +1,8 @@
 """The hand detector: one depth image in, one :class:`HandObservation` out, searching around the tracked hand
 first and over the whole image when that fails."""
+import itertools
 from dataclasses import dataclass
-from typing import List, Optional, Tuple
+from typing import Iterable, List, Optional, Tuple
 
 import numpy as np
 
@@ -28,7 +29,7 @@ class Detection:
     status: str                        # one of STATUSES
     message: str = ""                  # why the frame was unusable ("invalid image", "no depth")
     tracked: bool = False              # found in the tracking window (no full search)
-    candidates: int = 0                # candidates considered
+    candidates: int = 0                # candidates examined
     parts: Optional[HandParts] = None
     pose: Optional[PalmPose] = None
     openness: Optional[OpennessEstimate] = None
@@ -74,15 +75,14 @@ class HandDetector:
         prediction = self.tracker.predict(stamp)
         found, considered, tracked = None, 0, False
         if prediction is not None:
-            candidates = find_candidates(image, cam.fx, cam.fy, cfg, *self._window(prediction, image.step,
-                                                                                   image.coarse.shape))
+            candidates = list(find_candidates(image, cam.fx, cam.fy, cfg,
+                                              *self._window(prediction, image.step, image.coarse.shape)))
             considered = len(candidates)
-            found = self._first_hand(image, self._near_prediction(candidates, prediction, image.step))
+            found, _ = self._first_hand(image, self._near_prediction(candidates, prediction, image.step))
             tracked = found is not None
         if found is None:
-            candidates = find_candidates(image, cam.fx, cam.fy, cfg)
-            considered += len(candidates)
-            found = self._first_hand(image, candidates)
+            found, examined = self._first_hand(image, find_candidates(image, cam.fx, cam.fy, cfg))
+            considered += examined
         if found is None:
             return Detection(HandObservation.absent(stamp), "no hand", candidates=considered)
         parts, openness, pose = found
@@ -123,10 +123,13 @@ class HandDetector:
                 scored.append((gap, candidate))
         return [c for _, c in sorted(scored, key=lambda pair: pair[0])]
 
-    def _first_hand(self, image, candidates: List[HandCandidate]):
-        """(parts, openness, pose) of the first candidate that holds up at full resolution, or None."""
+    def _first_hand(self, image, candidates: Iterable[HandCandidate]):
+        """((parts, openness, pose) of the first of the first MAX_REFINED ``candidates`` that holds up at full
+        resolution or None, number of candidates examined)."""
         cam, cfg = self.intrinsics, self.cfg
-        for candidate in candidates[:MAX_REFINED]:
+        examined = 0
+        for candidate in itertools.islice(candidates, MAX_REFINED):
+            examined += 1
             parts = extract_hand_parts(image, candidate, cfg)
             if parts is None:
                 continue
@@ -135,5 +138,5 @@ class HandDetector:
                 continue
             pose = estimate_palm_pose(parts, cam, cfg)
             openness = classify_openness(parts, pose, cam, cfg)
-            return parts, openness, pose if openness.is_open else fist_pose(pose)
-        return None
+            return (parts, openness, pose if openness.is_open else fist_pose(pose)), examined
+        return None, examined

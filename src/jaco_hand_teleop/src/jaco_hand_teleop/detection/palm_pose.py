@@ -3,7 +3,6 @@ the forearm (or towards the fingers when no forearm is seen)."""
 from dataclasses import dataclass, replace
 
 import numpy as np
-from scipy.spatial.transform import Rotation
 
 from jaco_hand_teleop.camera.intrinsics import CameraIntrinsics
 from jaco_hand_teleop.detection.detector_config import DetectorConfig
@@ -100,5 +99,17 @@ def fist_pose(pose: PalmPose) -> PalmPose:
 
 
 def _quaternion(x_axis: np.ndarray, z_axis: np.ndarray) -> np.ndarray:
-    """Quaternion (x, y, z, w) of the right-handed frame with these orthonormal x and z axes."""
-    return Rotation.from_matrix(np.column_stack((x_axis, np.cross(z_axis, x_axis), z_axis))).as_quat()
+    """Quaternion (x, y, z, w) of the right-handed frame with these orthonormal x and z axes (Shepperd's method:
+    the largest of w, x, y, z is found first, so no division by a small number)."""
+    m = np.column_stack((x_axis, np.cross(z_axis, x_axis), z_axis))
+    trace = m[0, 0] + m[1, 1] + m[2, 2]
+    k = int(np.argmax((m[0, 0], m[1, 1], m[2, 2], trace)))
+    if k == 3:
+        q = np.array([m[2, 1] - m[1, 2], m[0, 2] - m[2, 0], m[1, 0] - m[0, 1], 1.0 + trace])
+    else:
+        i, j, l = k, (k + 1) % 3, (k + 2) % 3
+        q = np.empty(4)
+        q[i] = 1.0 + m[i, i] - m[j, j] - m[l, l]
+        q[j], q[l] = m[j, i] + m[i, j], m[l, i] + m[i, l]
+        q[3] = m[l, j] - m[j, l]
+    return q / np.linalg.norm(q)
