@@ -12,6 +12,7 @@ from jaco_hand_teleop.detection.outline_distance import outline_distance
 
 BORDER_PAD = 64        # [image px] how far a silhouette cut by the image border is taken to go on
 CENTRE_RIDGE = 0.95    # pixels within this fraction of the largest palm radius average into the centre
+CENTRE_SEARCH = 1.0    # [palm radii] the full-resolution centre is looked for this far from the coarse one
 SURFACE_DISC = 0.5     # [palm radii] disc whose median depth is the palm surface depth
 NO_DEPTH = 1e3          # [m] stands for "no coarse neighbour" when looking for the nearest one
 PALM_SAMPLES = 16      # [crop px] the crop is sampled so that the palm radius spans at least this many pixels
@@ -83,7 +84,7 @@ def extract_hand_parts(image: DepthImage, candidate: HandCandidate, cfg: Detecto
     distance = outline_distance(mask, open_sides, BORDER_PAD // step)
     grid_r, grid_c = np.ogrid[:mask.shape[0], :mask.shape[1]]
     near_coarse = ((grid_r - (row - crop[0]) / step) ** 2 + (grid_c - (col - crop[1]) / step) ** 2
-                   <= (0.5 * radius + s / step) ** 2)
+                   <= (CENTRE_SEARCH * radius + s / step) ** 2)
     peak = np.where(near_coarse & mask, distance * depth, 0)  # [px * m]: compared in metres, not pixels
     best = float(peak.max())
     if best <= 0:
