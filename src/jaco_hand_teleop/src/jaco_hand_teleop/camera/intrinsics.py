@@ -33,8 +33,12 @@ class CameraIntrinsics:
 
     def back_project(self, u, v, z) -> np.ndarray:
         """Points (..., 3) [m] seen at pixel (u, v) [px] with depth z [m]."""
-        u, v, z = np.broadcast_arrays(np.asarray(u, float), np.asarray(v, float), np.asarray(z, float))
-        return np.stack([(u - self.cx) * z / self.fx, (v - self.cy) * z / self.fy, z], -1)
+        z = np.asarray(z, float)
+        points = np.empty(np.broadcast(u, v, z).shape + (3,))
+        points[..., 0] = (np.asarray(u, float) - self.cx) * z / self.fx
+        points[..., 1] = (np.asarray(v, float) - self.cy) * z / self.fy
+        points[..., 2] = z
+        return points
 
 
 # The Kinect v1 at 640x480, nominal values (ROS openni_camera defaults): the IR (depth) camera and the RGB camera.

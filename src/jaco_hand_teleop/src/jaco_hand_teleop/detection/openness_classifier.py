@@ -33,7 +33,8 @@ def classify_openness(parts: HandParts, pose: PalmPose, intrinsics: CameraIntrin
         offsets = offsets[offsets @ pose.finger_axis >= 0.0]
     distances = np.linalg.norm(offsets, axis=1)
     distances = distances[distances <= MAX_REACH]
-    reach = float(np.percentile(distances, REACH_PERCENTILE)) if distances.size else 0.0
+    k = int(REACH_PERCENTILE / 100.0 * (distances.size - 1))
+    reach = float(np.partition(distances, k)[k]) if distances.size else 0.0
     margin = (reach - cfg.open_reach) / cfg.open_reach_scale
     confidence = 1.0 / (1.0 + np.exp(-abs(margin)))
     return OpennessEstimate(is_open=bool(margin > 0), confidence=float(confidence), reach=reach)

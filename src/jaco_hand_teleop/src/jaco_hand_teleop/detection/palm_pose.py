@@ -100,16 +100,17 @@ def fist_pose(pose: PalmPose) -> PalmPose:
 
 def _quaternion(x_axis: np.ndarray, z_axis: np.ndarray) -> np.ndarray:
     """Quaternion (x, y, z, w) of the right-handed frame with these orthonormal x and z axes (Shepperd's method:
-    the largest of w, x, y, z is found first, so no division by a small number)."""
-    m = np.column_stack((x_axis, np.cross(z_axis, x_axis), z_axis))
-    trace = m[0, 0] + m[1, 1] + m[2, 2]
-    k = int(np.argmax((m[0, 0], m[1, 1], m[2, 2], trace)))
-    if k == 3:
-        q = np.array([m[2, 1] - m[1, 2], m[0, 2] - m[2, 0], m[1, 0] - m[0, 1], 1.0 + trace])
+    the largest of w, x, y, z is found first, so no division by a small number; plain floats: 3-vectors)."""
+    (m00, m10, m20), (m02, m12, m22) = x_axis.tolist(), z_axis.tolist()
+    m01, m11, m21 = m12 * m20 - m22 * m10, m22 * m00 - m02 * m20, m02 * m10 - m12 * m00  # y = z x x
+    trace = m00 + m11 + m22
+    if trace >= max(m00, m11, m22):
+        q = (m21 - m12, m02 - m20, m10 - m01, 1.0 + trace)
+    elif m00 >= max(m11, m22):
+        q = (1.0 + m00 - m11 - m22, m01 + m10, m02 + m20, m21 - m12)
+    elif m11 >= m22:
+        q = (m01 + m10, 1.0 + m11 - m00 - m22, m12 + m21, m02 - m20)
     else:
-        i, j, l = k, (k + 1) % 3, (k + 2) % 3
-        q = np.empty(4)
-        q[i] = 1.0 + m[i, i] - m[j, j] - m[l, l]
-        q[j], q[l] = m[j, i] + m[i, j], m[l, i] + m[i, l]
-        q[3] = m[l, j] - m[j, l]
+        q = (m02 + m20, m12 + m21, 1.0 + m22 - m00 - m11, m10 - m01)
+    q = np.array(q)
     return q / np.linalg.norm(q)
