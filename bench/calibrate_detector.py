@@ -88,14 +88,15 @@ def measure(seeds, frames: int, cfg: DetectorConfig):
                 continue
             centroid = det.pose.disc_centroid
             offset = float((truth.position - centroid) @ centroid) / float(np.linalg.norm(centroid))
-            rows.append((truth.is_open, offset, det.openness.reach, det.pose.front_gap))
+            rows.append((truth.is_open, offset, det.openness.reach, det.pose.front_gap, det.openness.cut,
+                         det.pose.plane_rms))
     return np.array(rows, float), groups
 
 
-def best_threshold(reach: np.ndarray, is_open: np.ndarray) -> float:
-    """Reach [m] that classifies the most samples correctly (open above it)."""
-    candidates = np.sort(reach)
-    accuracy = [np.mean((reach > t) == is_open) for t in candidates]
+def best_threshold(feature: np.ndarray, is_open: np.ndarray) -> float:
+    """Value of ``feature`` that classifies the most samples correctly (open above it)."""
+    candidates = np.sort(feature)
+    accuracy = [np.mean((feature > t) == is_open) for t in candidates]
     return float(candidates[int(np.argmax(accuracy))])
 
 
@@ -119,6 +120,12 @@ def main():
     threshold = best_threshold(rows[:, 2], is_open)
     accuracy = np.mean((rows[:, 2] > threshold) == is_open)
     print(f"  open_reach: {threshold:.4f}   # {100 * accuracy:.1f} % of these hands classified right")
+    cut = (rows[:, 4] > 0.5) & (rows[:, 2] <= threshold)
+    if cut.any():
+        flat = best_threshold(-rows[cut, 5], is_open[cut])
+        accuracy = np.mean((rows[cut, 5] < -flat) == is_open[cut])
+        print(f"  open_plane_rms: {-flat:.4f}   # {100 * accuracy:.1f} % of the {np.count_nonzero(cut)} hands cut by the"
+              f" border with a shorter reach")
     weights = fit_palm_choice(groups)
     print(f"palm choice on {len(groups)} silhouettes with a good hypothesis: {100 * choice_accuracy(groups, choice_weights(cfg)):.1f} %"
           f" right with the configured weights, {100 * choice_accuracy(groups, weights):.1f} % with these:")

@@ -27,6 +27,9 @@ hand_detector:
   hand_reach_ratio: 3.6     # [palm radii] the hand is looked at within this distance of the palm centre
   open_reach: 0.0900        # [m] reach beyond the palm centre above which the hand is open
   open_reach_scale: 0.01    # [m] reach margin that gives 73 % confidence
+  open_plane_rms: 0.0038       # [m] a hand cut by the image border with a shorter reach is open below this palm
+                            #     plane residual (bench/calibrate_detector.py)
+  open_plane_rms_scale: 0.001  # [m] residual margin that gives 73 % confidence
   # Calibrated with bench/calibrate_detector.py (seeds 7 and 8, not the benchmark's seed): the palm centre lies
   # behind the mean visible point of the palm disc, along the viewing ray (half the palm's thickness; for a fist
   # also the curled fingers in front of it). The baseline detector adds palm_offset_open to its depth.

@@ -110,6 +110,17 @@ def test_hand_partly_out_of_frame_is_still_found():
     assert np.linalg.norm(det.observation.position - truth.position) < 0.04
 
 
+@pytest.mark.parametrize("openness", [1.0, 0.0])
+def test_hand_with_the_fingers_out_of_the_top_of_the_frame_keeps_open_or_closed(openness):
+    # palm centre 5 px below the top border at 0.8 m: an open hand's fingers (up to ~0.1 m = 70 px above it)
+    # are out of view, so the reach alone would read it as a fist
+    position = tuple(CAM.back_project(320.0, 5.0, 0.8))
+    truth, det = _detect(Scene(hand=HandPose(position, openness=openness)))
+    assert truth.present and det.observation.present
+    assert det.openness.reach < DetectorConfig().open_reach  # the reach cannot tell: the palm's flatness does
+    assert det.observation.is_open == truth.is_open
+
+
 def test_tracking_follows_a_moving_hand_and_recovers_after_a_jump():
     detector = HandDetector(CAM, DetectorConfig())
     path = [(0.00, 0.0, 0.8), (0.02, 0.0, 0.8), (0.04, 0.01, 0.81), (0.06, 0.01, 0.82)]

@@ -50,6 +50,11 @@ class DetectorConfig:
                               doc="hand reaching farther than this beyond the palm centre is open")
     open_reach_scale: float = param(0.01, unit="m", low=0.0001, high=0.2,
                                     doc="reach distance from the threshold that gives 73 % confidence")
+    open_plane_rms: float = param(0.0038, unit="m", low=0.0, high=0.05,
+                                  doc="a hand cut by the image border with a shorter reach is open when its palm "
+                                      "plane fit residual is below this (0: always a fist)")
+    open_plane_rms_scale: float = param(0.001, unit="m", low=0.0001, high=0.05,
+                                        doc="residual distance from open_plane_rms that gives 73 % confidence")
     palm_offset_open: float = param(0.0173, unit="m", low=-0.1, high=0.1,
                                     doc="palm centre behind the palm disc's visible surface along the viewing ray, open")
     palm_offset_closed: float = param(0.0584, unit="m", low=-0.1, high=0.1,

@@ -1,4 +1,5 @@
-"""Open hand or closed fist, from how far the hand reaches beyond the palm centre towards the fingers."""
+"""Open hand or closed fist, from how far the hand reaches beyond the palm centre towards the fingers, or, when
+the image border may have cut the fingers off, from how flat the palm is."""
 from dataclasses import dataclass
 
 import numpy as np
@@ -20,14 +21,34 @@ class OpennessEstimate:
     is_open: bool
     confidence: float  # [0.5..1]
     reach: float       # [m] farthest hand point (not forearm) from the palm surface point, towards the fingers
+    cut: bool = False  # the hand meets the image border: the reach may miss fingers out of view
+
+
+def meets_image_border(parts: HandParts, select: np.ndarray, width: int, height: int) -> bool:
+    """True when a ``select`` pixel of ``parts`` lies on the border of the ``width`` x ``height`` [px] image."""
+    last_row = parts.origin[0] + parts.step * (select.shape[0] - 1)
+    last_col = parts.origin[1] + parts.step * (select.shape[1] - 1)
+    return bool((parts.origin[0] == 0 and select[0].any()) or (parts.origin[1] == 0 and select[:, 0].any())
+                or (last_row + parts.step >= height and select[-1].any())
+                or (last_col + parts.step >= width and select[:, -1].any()))
+
+
+def _logistic_confidence(margin: float) -> float:
+    """[0.5..1] confidence of a decision ``margin`` scale units from its threshold."""
+    return float(1.0 / (1.0 + np.exp(-abs(margin))))
 
 
 def classify_openness(parts: HandParts, pose: PalmPose, intrinsics: CameraIntrinsics,
                       cfg: DetectorConfig) -> OpennessEstimate:
     """Open when the hand reaches farther than ``cfg.open_reach`` [m] from the palm centre on the fingers' side
     (extended fingers: ~0.14 m; a fist: ~0.06 m), in 3-D so that a tilted hand is not foreshortened; the
-    confidence grows logistically with the distance from that threshold (``cfg.open_reach_scale`` [m])."""
-    points = hand_points(parts, parts.mask & ~parts.forearm, intrinsics, MAX_POINTS)
+    confidence grows logistically with the distance from that threshold (``cfg.open_reach_scale`` [m]).
+
+    A shorter reach on a hand that meets the image border may be an open hand whose fingers are out of view:
+    then the palm decides, open when its plane fit residual is below ``cfg.open_plane_rms`` [m] (a flat palm;
+    the front of a fist is the curled fingers)."""
+    hand = parts.mask & ~parts.forearm
+    points = hand_points(parts, hand, intrinsics, MAX_POINTS)
     offsets = points - pose.surface_point
     if pose.direction_cue != "none":
         offsets = offsets[offsets @ pose.finger_axis >= 0.0]
@@ -36,5 +57,11 @@ def classify_openness(parts: HandParts, pose: PalmPose, intrinsics: CameraIntrin
     k = int(REACH_PERCENTILE / 100.0 * (distances.size - 1))
     reach = float(np.partition(distances, k)[k]) if distances.size else 0.0
     margin = (reach - cfg.open_reach) / cfg.open_reach_scale
-    confidence = 1.0 / (1.0 + np.exp(-abs(margin)))
-    return OpennessEstimate(is_open=bool(margin > 0), confidence=float(confidence), reach=reach)
+    if margin > 0:
+        return OpennessEstimate(is_open=True, confidence=_logistic_confidence(margin), reach=reach)
+    if meets_image_border(parts, hand & (parts.radial <= cfg.hand_reach_ratio), intrinsics.width,
+                          intrinsics.height):
+        flatness = (cfg.open_plane_rms - pose.plane_rms) / cfg.open_plane_rms_scale
+        return OpennessEstimate(is_open=bool(flatness > 0), confidence=_logistic_confidence(flatness), reach=reach,
+                                cut=True)
+    return OpennessEstimate(is_open=False, confidence=_logistic_confidence(margin), reach=reach)
