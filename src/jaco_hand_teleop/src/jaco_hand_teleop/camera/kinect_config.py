@@ -1,5 +1,6 @@
 """Parameters of the kinect node (config/kinect.yaml)."""
 from dataclasses import dataclass
+from typing import Tuple
 
 from jaco_hand_teleop.config_loading import param
 
@@ -12,6 +13,9 @@ class KinectConfig:
     device_index: int = param(0, low=0, high=15)
     frame_id: str = param("camera_depth_optical_frame")
     rgb_frame_id: str = param("camera_rgb_optical_frame")
+    rgb_in_depth: Tuple[float, ...] = param((0.025, 0.0, 0.0), unit="m", length=3, low=-0.2, high=0.2,
+                                            doc="RGB camera origin in the depth optical frame (axes parallel), "
+                                                "published as a static tf")
     publish_rgb: bool = param(True)
     min_range: float = param(0.4, unit="m", low=0.3, high=10.0)
     max_range: float = param(4.0, unit="m", low=0.3, high=10.0)
