@@ -48,10 +48,11 @@ def _candidate_mask(image: DepthImage, candidate: HandCandidate, crop: Tuple[int
     s = image.step
     box = candidate.box
     coarse = np.where(candidate.mask, image.coarse[box[0]:box[2], box[1]:box[3]], 0).astype(np.float32)
-    coarse = np.pad(coarse, 1)  # row/col 0 and -1: outside the candidate
+    coarse = cv2.copyMakeBorder(coarse, 1, 1, 1, 1, cv2.BORDER_CONSTANT, value=0)  # outside the candidate
     rows = (crop[0] + step * np.arange(depth.shape[0])) // s - box[0] + 1
     cols = (crop[1] + step * np.arange(depth.shape[1])) // s - box[1] + 1
-    reference = coarse[np.clip(rows, 0, coarse.shape[0] - 1)[:, None], np.clip(cols, 0, coarse.shape[1] - 1)]
+    reference = coarse.take(np.clip(rows, 0, coarse.shape[0] - 1), axis=0).take(
+        np.clip(cols, 0, coarse.shape[1] - 1), axis=1)
     reach = -(-s // step)  # one coarse pixel [crop px], rounded up
     kernel = np.ones((2 * reach + 1, 2 * reach + 1), np.uint8)
     farthest = cv2.dilate(reference, kernel)
