@@ -77,13 +77,22 @@ def _ray_grid(intrinsics: CameraIntrinsics) -> RayGrid:
     return RayGrid(intrinsics)
 
 
+def _sobel(z: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
+    """3x3 Sobel derivatives along x and y (cv2.Sobel's kernels and reflected border) from elementwise operations
+    only, so that a pixel's value does not depend on the size of the array it is computed in (cv2.Sobel's does,
+    in its last bits, which the shading's rounding can turn into a different colour)."""
+    p = cv2.copyMakeBorder(z, 1, 1, 1, 1, cv2.BORDER_REFLECT_101)
+    dx, dy = p[:, 2:] - p[:, :-2], p[2:] - p[:-2]
+    return dx[:-2] + 2 * dx[1:-1] + dx[2:], dy[:, :-2] + 2 * dy[:, 1:-1] + dy[:, 2:]
+
+
 def _shade(inv: np.ndarray, labels: np.ndarray, fx: float) -> np.ndarray:
     """RGB: albedo of each part times a headlight Lambert term from the depth slope (3x3 Sobel)."""
     with np.errstate(divide="ignore"):
         z = np.where(inv > 0, np.float32(1.0) / inv, np.float32(10.0))
     scale = np.float32(fx / 8.0)
-    gx = cv2.Sobel(z, cv2.CV_32F, 1, 0, ksize=3) * scale * inv
-    gy = cv2.Sobel(z, cv2.CV_32F, 0, 1, ksize=3) * scale * inv
+    sx, sy = _sobel(z)
+    gx, gy = sx * scale * inv, sy * scale * inv
     light8 = (np.float32(0.35 * 255) + np.float32(0.65 * 255) / np.sqrt(1.0 + gx * gx + gy * gy)).astype(np.uint8)
     albedo = cv2.LUT(cv2.merge([labels, labels, labels]), _ALBEDO_LUT)
     return cv2.multiply(albedo, cv2.merge([light8, light8, light8]), scale=1.0 / 255.0)
