@@ -6,7 +6,7 @@ one scene over and over (its geometry cached, only the noise drawn anew), depth 
 and depth without noise; beside two baselines measured in the same run on the first 20 of the same scenes: the
 same ray casting without its speed-ups (every primitive cast over the whole frame, the room re-cast every frame,
 shadow and edge holes over the whole frame), and PyBullet's CPU renderer (ER_TINY_RENDERER) drawing the same
-primitives (depth and RGB, no noise; its ellipsoids as spheres)."""
+primitives (depth and RGB, no noise; its ellipsoids as spheres, the forearm as a capsule)."""
 import time
 
 import cv2
@@ -17,7 +17,7 @@ from jaco_hand_teleop.camera import renderer
 from jaco_hand_teleop.camera.hand_scene import body_primitives, random_scene
 from jaco_hand_teleop.camera.intrinsics import KINECT_V1_DEPTH
 from jaco_hand_teleop.camera.kinect_noise import apply_kinect_noise
-from jaco_hand_teleop.camera.primitives import Capsule, Ellipsoid
+from jaco_hand_teleop.camera.primitives import Capsule, Ellipsoid, EllipticFrustum
 from jaco_hand_teleop.camera.ray_casting import RayGrid, draw
 
 K = KINECT_V1_DEPTH
@@ -48,6 +48,8 @@ def pybullet_renderer():
     def render(scene):
         pybullet.resetSimulation(physicsClientId=client)
         for prim in body_primitives(scene):
+            if isinstance(prim, EllipticFrustum):   # the forearm: a capsule of its mean half-width and -thickness
+                prim = Capsule(prim.p0, prim.p1, float(np.mean(prim.semi_axes)) * (1 + prim.taper) / 2, prim.part)
             if isinstance(prim, Capsule):
                 p0, p1 = np.asarray(prim.p0), np.asarray(prim.p1)
                 length = float(np.linalg.norm(p1 - p0))

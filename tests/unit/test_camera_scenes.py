@@ -1,10 +1,10 @@
-"""Scene generation: random scenes keep their promises, the demo routine shows what its phases say, and the
-ground truth follows the hand."""
+"""Scene generation: random scenes keep their promises (within a wrist's ranges), the demo routine shows what its
+phases say, and the ground truth follows the hand."""
 import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-from jaco_hand_teleop.camera.hand_scene import FACING_CAMERA, HandPose, Scene, random_scene
+from jaco_hand_teleop.camera.hand_scene import FACING_CAMERA, HandPose, Scene, random_scene, wrist_angles
 from jaco_hand_teleop.camera.intrinsics import KINECT_V1_DEPTH
 from jaco_hand_teleop.camera.primitives import HAND_PARTS, Part
 from jaco_hand_teleop.camera.renderer import render_scene
@@ -58,3 +58,43 @@ def test_routine_phases(t, phase, hand):
     else:
         assert frame.truth.present and frame.truth.is_open == (hand == "open")
         assert hand_pixels > 2000
+
+
+def _wrist_bend_deg(scene):
+    """(extension, radial deviation) [deg] from the palm axes: u = elbow -> wrist in the palm frame."""
+    palm = Rotation.from_quat(scene.hand.orientation).as_matrix()
+    elbow_to_wrist = -np.asarray(scene.forearm_direction) / np.linalg.norm(scene.forearm_direction)
+    ux, uy, uz = (float(palm[:, i] @ elbow_to_wrist) for i in range(3))
+    return np.degrees(np.arctan2(uz, ux)), np.degrees(np.arctan2(-uy, ux))
+
+
+def test_wrist_angles_of_known_poses():
+    assert np.degrees(wrist_angles(FACING_CAMERA, (0.0, 0.6, 0.8))) == pytest.approx((53.13, 0.0), abs=0.01)
+    assert np.degrees(wrist_angles(FACING_CAMERA, (0.0, 1.0, 0.0))) == pytest.approx((0.0, 0.0), abs=1e-9)
+    # the hand turned 20 deg towards its thumb (image left: palm y = -x_cam) over a forearm straight down
+    tilted = (Rotation.from_euler("z", -20, degrees=True) * Rotation.from_quat(FACING_CAMERA)).as_quat()
+    assert Rotation.from_quat(tilted).as_matrix()[0, 0] < 0          # fingers lean to the image's left
+    assert np.degrees(wrist_angles(tilted, (0.0, 1.0, 0.0))) == pytest.approx((0.0, 20.0), abs=1e-9)
+
+
+def test_random_scenes_bend_the_wrist_only_within_its_ranges_and_keep_their_coverage():
+    rng = np.random.default_rng(11)
+    hands = [s for s in (random_scene(rng) for _ in range(400)) if s.hand is not None]
+    bend = np.array([_wrist_bend_deg(s) for s in hands])
+    assert bend[:, 0].min() >= -75.0 and bend[:, 0].max() <= 70.0      # flexion .. extension
+    assert bend[:, 1].min() >= -35.0 and bend[:, 1].max() <= 20.0      # ulnar .. radial deviation
+    # the benchmark's situations are still there: palm tilts near +/-40 deg about each camera axis, forearms from
+    # 55 deg backwards to 45 deg towards the camera
+    tilt = np.array([(Rotation.from_quat(s.hand.orientation) * Rotation.from_quat(FACING_CAMERA).inv())
+                     .as_euler("xyz", degrees=True) for s in hands])
+    assert (tilt.min(0) < -35).all() and (tilt.max(0) > 35).all()
+    elevation = np.degrees([np.arctan2(s.forearm_direction[2], s.forearm_direction[1]) for s in hands])
+    assert elevation.min() < -40 and elevation.max() > 50
+
+
+def test_random_scenes_are_reproducible():
+    # redrawn arm poses take a fixed pattern of draws: a seed gives the same set of scenes
+    def scenes(seed):
+        rng = np.random.default_rng(seed)
+        return [random_scene(rng) for _ in range(50)]
+    assert scenes(5) == scenes(5) and scenes(5) != scenes(6)

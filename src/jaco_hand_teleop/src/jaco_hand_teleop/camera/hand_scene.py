@@ -10,20 +10,25 @@ from typing import List, Optional, Tuple
 import numpy as np
 from scipy.spatial.transform import Rotation
 
-from jaco_hand_teleop.camera.hand_model import hand_primitives, wrist_point
+from jaco_hand_teleop.camera.hand_model import PALM_HALF_THICKNESS, hand_primitives, wrist_point
 from jaco_hand_teleop.camera.intrinsics import KINECT_V1_DEPTH, CameraIntrinsics
-from jaco_hand_teleop.camera.primitives import AxisBox, Capsule, Ellipsoid, Part, Vec3
+from jaco_hand_teleop.camera.primitives import AxisBox, Capsule, Ellipsoid, EllipticFrustum, Part, Vec3
 
 # Palm facing the camera, fingers up: palm x = -y_cam, palm y = -x_cam, palm z = -z_cam.
 FACING_CAMERA = (math.sqrt(0.5), -math.sqrt(0.5), 0.0, 0.0)
 
 FOREARM_LENGTH = 0.26      # [m] wrist to elbow
-FOREARM_RADIUS = 0.030     # [m]
+FOREARM_WRIST_SEMI_AXES = (0.029, PALM_HALF_THICKNESS)   # [m] half-width (across the palm), half-thickness (along
+                                                         # the palm normal) at the wrist: no thicker than the palm
+FOREARM_TAPER = 1.3        # forearm half-width and half-thickness at the elbow / at the wrist
 UPPER_ARM_RADIUS = 0.042   # [m]
 TORSO_SEMI_AXES = (0.19, 0.30, 0.12)   # [m] half width, half height, half depth
 HEAD_SEMI_AXES = (0.080, 0.110, 0.095)  # [m]
 SHOULDER_IN_TORSO = (-0.16, -0.24, 0.0)  # [m] right shoulder relative to the torso centre (camera axes)
 HEAD_ABOVE_TORSO = 0.43    # [m] torso centre to head centre, upwards
+WRIST_EXTENSION_RANGE_DEG = (-75.0, 70.0)   # [deg] flexion (< 0, palm towards the forearm) .. extension (> 0)
+WRIST_DEVIATION_RANGE_DEG = (-35.0, 20.0)   # [deg] ulnar (< 0, towards the little finger) .. radial (> 0)
+MAX_POSE_DRAWS = 1000      # random_scene gives up (ValueError) when no drawn arm pose fits the wrist ranges
 
 LIVING_ROOM_FURNITURE = (
     AxisBox(centre=(1.05, 0.62, 2.6), half_size=(0.55, 0.33, 0.45)),    # sofa, right
@@ -93,6 +98,24 @@ def person_primitives(centre: Tuple[float, float, float], torso: bool, head: boo
     return prims
 
 
+def _forearm(hand: "HandPose", direction: np.ndarray) -> EllipticFrustum:
+    """The forearm from the wrist along ``direction`` (unit, wrist -> elbow, camera frame): flat in the plane of
+    the palm (wide across the fingers' direction, as thick as the palm at the wrist) and growing by FOREARM_TAPER
+    towards the elbow on the back of the hand's side only, so that with a straight wrist its front stays in the
+    palm's surface plane. A forearm along the palm normal (no real wrist bends that far) is wide across the
+    fingers' direction instead."""
+    palm = Rotation.from_quat(hand.orientation).as_matrix()
+    across = np.cross(palm[:, 2], direction)
+    if np.linalg.norm(across) < 1e-6:
+        across = np.cross(palm[:, 0], direction)
+    across /= np.linalg.norm(across)
+    front = np.cross(direction, across)                   # unit, palm normal side, perpendicular to the forearm
+    wrist = wrist_point(hand.position, hand.orientation)
+    back_shift = (FOREARM_TAPER - 1.0) * FOREARM_WRIST_SEMI_AXES[1]   # [m] the elbow end's extra half-thickness
+    elbow = wrist + FOREARM_LENGTH * direction - back_shift * front
+    return EllipticFrustum(wrist, elbow, across, FOREARM_WRIST_SEMI_AXES, FOREARM_TAPER, Part.FOREARM)
+
+
 def limb_primitives(scene: Scene) -> List:
     """The hand, forearm and upper arm primitives of ``scene`` (empty without a hand)."""
     h = scene.hand
@@ -103,12 +126,11 @@ def limb_primitives(scene: Scene) -> List:
         direction = np.asarray(scene.forearm_direction if scene.forearm_direction is not None
                                else (0.0, 0.6, 0.8), float)
         direction = direction / np.linalg.norm(direction)
-        wrist = wrist_point(h.position, h.orientation)
-        elbow = wrist + FOREARM_LENGTH * direction
-        prims.append(Capsule(wrist, elbow, FOREARM_RADIUS, Part.FOREARM))
+        forearm = _forearm(h, direction)
+        prims.append(forearm)
         if scene.torso:
             shoulder = np.array(torso_centre(scene)) + np.array(SHOULDER_IN_TORSO)
-            prims.append(Capsule(elbow, shoulder, UPPER_ARM_RADIUS, Part.UPPER_ARM))
+            prims.append(Capsule(forearm.p1, shoulder, UPPER_ARM_RADIUS, Part.UPPER_ARM))
     return prims
 
 
@@ -117,10 +139,43 @@ def body_primitives(scene: Scene) -> List:
     return limb_primitives(scene) + person_primitives(torso_centre(scene), scene.torso, scene.head)
 
 
+def wrist_angles(orientation, forearm_direction) -> Tuple[float, float]:
+    """(extension, radial deviation) [rad] of the wrist of a hand with palm frame ``orientation`` (quaternion
+    x, y, z, w) whose forearm points along ``forearm_direction`` (wrist -> elbow), both in the camera frame. With
+    u = elbow -> wrist in the palm frame: extension = atan2(u.z, u.x) (> 0: the back of the hand bends towards the
+    forearm; the default Scene's "stop" pose is 53 deg), radial deviation = atan2(-u.y, u.x) (> 0: towards the
+    thumb)."""
+    u = -Rotation.from_quat(orientation).as_matrix().T @ np.asarray(forearm_direction, float)
+    return math.atan2(u[2], u[0]), math.atan2(-u[1], u[0])
+
+
+def wrist_in_range(orientation, forearm_direction) -> bool:
+    """True when wrist_angles lie within WRIST_EXTENSION_RANGE_DEG and WRIST_DEVIATION_RANGE_DEG."""
+    extension, deviation = np.degrees(wrist_angles(orientation, forearm_direction))
+    return (WRIST_EXTENSION_RANGE_DEG[0] <= extension <= WRIST_EXTENSION_RANGE_DEG[1]
+            and WRIST_DEVIATION_RANGE_DEG[0] <= deviation <= WRIST_DEVIATION_RANGE_DEG[1])
+
+
 def _tilted(rng: np.random.Generator, max_angle_deg: float) -> Tuple[float, float, float, float]:
     angles = rng.uniform(-max_angle_deg, max_angle_deg, 3)   # about camera x (pitch), y (yaw), z (roll)
     rot = Rotation.from_euler("xyz", angles, degrees=True) * Rotation.from_quat(FACING_CAMERA)
     return tuple(float(v) for v in rot.as_quat())
+
+
+def _arm_pose(rng: np.random.Generator, max_angle_deg: float, forearm_toward_camera_deg: float):
+    """Palm orientation and forearm direction (wrist -> elbow), drawn together until the wrist is in range:
+    each draw takes the forearm's elevation, its sideways component and the palm's three tilt angles, in this
+    order, so a seed gives the same poses."""
+    for _ in range(MAX_POSE_DRAWS):
+        elevation = np.radians(rng.uniform(-forearm_toward_camera_deg, 55.0))   # > 0: backwards, < 0: towards camera
+        side = rng.uniform(-0.4, 0.4)
+        direction = (float(side), float(np.cos(elevation)), float(np.sin(elevation)))
+        orientation = _tilted(rng, max_angle_deg)
+        if wrist_in_range(orientation, direction):
+            return orientation, direction
+    raise ValueError(f"no palm tilt up to {max_angle_deg} deg with a forearm up to {forearm_toward_camera_deg} deg "
+                     f"towards the camera fits the wrist ranges (extension {WRIST_EXTENSION_RANGE_DEG} deg, "
+                     f"deviation {WRIST_DEVIATION_RANGE_DEG} deg) in {MAX_POSE_DRAWS} draws")
 
 
 def random_scene(rng: np.random.Generator, distance=(0.5, 1.2), max_angle_deg: float = 40.0,
@@ -132,8 +187,11 @@ def random_scene(rng: np.random.Generator, distance=(0.5, 1.2), max_angle_deg: f
     The palm centre lies in the image at ``distance`` [m] (a range), tilted up to ``max_angle_deg`` about each
     camera axis; with ``p_partial`` it lies within 25 px of the image border (fingers or palm cut off); it is a
     fist (openness 0..0.15) with ``p_closed``, else open (0.85..1). With ``p_absent`` there is no hand (half of
-    those scenes still show the body). The forearm points down and back, or up to
-    ``forearm_toward_camera_deg`` towards the camera; the torso front is ``torso_depth`` [m] behind the palm.
+    those scenes still show the body). The forearm points down and back (up to 55 deg from straight down), or up
+    to ``forearm_toward_camera_deg`` towards the camera, sideways up to about 22 deg; palm tilt and forearm are
+    drawn together and redrawn until the wrist lies within its anatomical ranges (WRIST_EXTENSION_RANGE_DEG,
+    WRIST_DEVIATION_RANGE_DEG: see wrist_angles), so the extreme tilts come with the forearms a wrist allows. The
+    torso front is ``torso_depth`` [m] behind the palm.
     """
     furniture = bool(rng.random() < 0.8)
     if rng.random() < p_absent:
@@ -154,10 +212,8 @@ def random_scene(rng: np.random.Generator, distance=(0.5, 1.2), max_angle_deg: f
     position = tuple(float(c) for c in intrinsics.back_project(u, v, z))
     closed = rng.random() < p_closed
     openness = float(rng.uniform(0.0, 0.15) if closed else rng.uniform(0.85, 1.0))
-    elevation = np.radians(rng.uniform(-forearm_toward_camera_deg, 55.0))   # > 0: backwards, < 0: towards camera
-    side = rng.uniform(-0.4, 0.4)
-    direction = (float(side), float(np.cos(elevation)), float(np.sin(elevation)))
-    return Scene(hand=HandPose(position, _tilted(rng, max_angle_deg), openness), forearm_direction=direction,
+    orientation, direction = _arm_pose(rng, max_angle_deg, forearm_toward_camera_deg)
+    return Scene(hand=HandPose(position, orientation, openness), forearm_direction=direction,
                  torso_depth_offset=float(rng.uniform(*torso_depth)),
                  torso_lateral_offset=(float(rng.uniform(0.1, 0.3)), float(rng.uniform(0.2, 0.4))),
                  head=bool(rng.random() < 0.9), furniture=furniture)

@@ -50,6 +50,34 @@ class Ellipsoid:
 
 
 @dataclass(frozen=True)
+class EllipticFrustum:
+    """A limb flattened across its axis: the segment p0 -> p1 [m] swept by an ellipse whose half-width lies along
+    the unit vector ``width_axis`` (perpendicular to the segment) and half-thickness along (p1 - p0) x
+    width_axis. ``semi_axes`` (half-width, half-thickness) [m] at p0 grow linearly by the factor ``taper`` at p1
+    (an elliptic cone). Each end is closed by a half-ellipsoid as deep along the axis as the end is thick."""
+
+    p0: np.ndarray
+    p1: np.ndarray
+    width_axis: np.ndarray
+    semi_axes: Tuple[float, float]
+    taper: float
+    part: Part
+
+    def frame(self) -> np.ndarray:
+        """Columns: width axis, thickness axis, axis p0 -> p1 (unit vectors, camera frame)."""
+        axis = np.subtract(self.p1, self.p0)
+        axis = axis / np.linalg.norm(axis)
+        return np.column_stack([self.width_axis, np.cross(axis, self.width_axis), axis])
+
+    def end_caps(self):
+        """The two half-ellipsoid caps as whole Ellipsoids (their inner halves lie inside the frustum)."""
+        rot = self.frame()
+        return tuple(Ellipsoid(np.asarray(end, float), rot, np.array([a, b, b]), self.part)
+                     for end, (a, b) in ((self.p0, self.semi_axes),
+                                         (self.p1, np.multiply(self.semi_axes, self.taper))))
+
+
+@dataclass(frozen=True)
 class AxisBox:
     """Box aligned with the camera axes: ``centre`` and ``half_size`` [m] (x right, y down, z forward)."""
 
@@ -59,11 +87,17 @@ class AxisBox:
 
 
 def bounding_box(prim) -> Tuple[np.ndarray, np.ndarray]:
-    """Axis-aligned (low, high) corners [m] enclosing the primitive."""
+    """Axis-aligned (low, high) corners [m] enclosing the primitive (an EllipticFrustum: its side, without the
+    end caps)."""
     if isinstance(prim, Capsule):
         return np.minimum(prim.p0, prim.p1) - prim.radius, np.maximum(prim.p0, prim.p1) + prim.radius
     if isinstance(prim, Ellipsoid):
         half = np.abs(prim.rotation) @ prim.semi_axes
         return prim.centre - half, prim.centre + half
+    if isinstance(prim, EllipticFrustum):   # the side only: each end ellipse's exact extent
+        rot = prim.frame()
+        ends = [(np.asarray(end, float), np.hypot(a * rot[:, 0], b * rot[:, 1]))
+                for end, (a, b) in ((prim.p0, prim.semi_axes), (prim.p1, np.multiply(prim.semi_axes, prim.taper)))]
+        return np.minimum(*(c - h for c, h in ends)), np.maximum(*(c + h for c, h in ends))
     centre, half = np.asarray(prim.centre, float), np.asarray(prim.half_size, float)
     return centre - half, centre + half

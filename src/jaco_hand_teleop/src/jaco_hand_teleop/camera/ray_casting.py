@@ -1,7 +1,8 @@
 """Depth of primitives by casting one ray per pixel from the camera centre, z-buffered in inverse depth.
 
 Rays are d = ((u - cx)/fx, (v - cy)/fy, 1), so the ray parameter t of a hit is its depth z [m]. Each primitive
-is cast only over the pixels of its projected bounding box (a capsule: its side and each end cap apart).
+is cast only over the pixels of its projected bounding box (a capsule or an elliptic frustum: its side and each
+end cap apart).
 """
 import math
 from typing import Optional, Tuple
@@ -10,7 +11,7 @@ import cv2
 import numpy as np
 
 from jaco_hand_teleop.camera.intrinsics import CameraIntrinsics
-from jaco_hand_teleop.camera.primitives import AxisBox, Capsule, Ellipsoid, bounding_box
+from jaco_hand_teleop.camera.primitives import AxisBox, Capsule, Ellipsoid, EllipticFrustum, bounding_box
 
 _NEAR = 0.01   # [m] nothing nearer than this is rendered
 Window = Tuple[slice, slice]
@@ -96,6 +97,14 @@ def _draw(grid: RayGrid, prim, inv: np.ndarray, labels: np.ndarray) -> Optional[
         if cyl_win is not None:
             _zbuffer(inv, labels, _cylinder(grid, cyl_win, prim), cyl_win, prim.part)
         return _union(win, cyl_win)
+    if isinstance(prim, EllipticFrustum):
+        win = None
+        for cap in prim.end_caps():
+            win = _union(win, _draw(grid, cap, inv, labels))
+        side_win = grid.window(prim)
+        if side_win is not None:
+            _zbuffer(inv, labels, _frustum_side(grid, side_win, prim), side_win, prim.part)
+        return _union(win, side_win)
     win = grid.window(prim)
     if win is None:
         return None
@@ -104,7 +113,8 @@ def _draw(grid: RayGrid, prim, inv: np.ndarray, labels: np.ndarray) -> Optional[
     elif isinstance(prim, AxisBox):
         depth = _box(grid.x[win], grid.y[win], prim)
     else:
-        raise TypeError(f"cannot render {type(prim).__name__}; known primitives: Capsule, Ellipsoid, AxisBox")
+        raise TypeError(f"cannot render {type(prim).__name__}; known primitives: Capsule, EllipticFrustum, "
+                        "Ellipsoid, AxisBox")
     _zbuffer(inv, labels, depth, win, prim.part)
     return win
 
@@ -127,6 +137,34 @@ def _cylinder(grid: RayGrid, win: Window, cap: Capsule) -> np.ndarray:
     s = cv2.addWeighted(cv2.multiply(t, dw), 1.0, t, 0.0, -pw)     # position of the hit along the axis [m]
     t[(s < 0) | (s > length)] = np.nan
     return t
+
+
+def _frustum_side(grid: RayGrid, win: Window, fr: EllipticFrustum) -> np.ndarray:
+    """Depth [m] of the frustum's side. In units of the p0 ellipse (Y = width / a0, Z = thickness / b0, s along
+    the axis from p0 [m]) the side is Y^2 + Z^2 = (1 + k s)^2 with k = (taper - 1) / length: a quadric in the ray
+    parameter. Of its two roots the nearer one whose s lies on the segment is the visible one (a ray nearly along
+    the axis can meet the cone's other nappe first)."""
+    x, y = grid.x[win], grid.y[win]
+    rot = fr.frame()
+    p0 = np.asarray(fr.p0, float)
+    length = float(np.linalg.norm(np.subtract(fr.p1, p0)))
+    k = (fr.taper - 1.0) / length
+    m = np.vstack([rot[:, 0] / fr.semi_axes[0], rot[:, 1] / fr.semi_axes[1], rot[:, 2]])
+    c = m @ p0
+    d = [_lin(x, y, m[i, 0], m[i, 1], m[i, 2]) for i in range(3)]
+    h0 = 1.0 - k * c[2]                                            # 1 + k s at the camera centre
+    a = cv2.addWeighted(cv2.add(cv2.multiply(d[0], d[0]), cv2.multiply(d[1], d[1])), 1.0,
+                        cv2.multiply(d[2], d[2]), -k * k, 0.0)
+    b = cv2.scaleAdd(d[2], k * h0, _lin(d[0], d[1], c[0], c[1], 0.0))
+    root = cv2.sqrt(cv2.addWeighted(cv2.multiply(b, b), 1.0, a, -float(c[0] ** 2 + c[1] ** 2 - h0 * h0), 0.0))
+    t1, t2 = cv2.divide(cv2.subtract(b, root), a), cv2.divide(cv2.add(b, root), a)
+    near, far = cv2.min(t1, t2), cv2.max(t1, t2)
+
+    def on_segment(t):
+        s = cv2.addWeighted(cv2.multiply(t, d[2]), 1.0, t, 0.0, -float(c[2]))
+        return (s >= 0) & (s <= length)
+
+    return np.where(on_segment(near), near, np.where(on_segment(far), far, np.float32(np.nan)))
 
 
 def _ellipsoid(x, y, ell: Ellipsoid) -> np.ndarray:
