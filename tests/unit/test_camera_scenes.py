@@ -98,3 +98,20 @@ def test_random_scenes_are_reproducible():
         rng = np.random.default_rng(seed)
         return [random_scene(rng) for _ in range(50)]
     assert scenes(5) == scenes(5) and scenes(5) != scenes(6)
+
+
+def test_random_scenes_keep_the_elbow_out_of_the_torso_and_the_torso_sometimes_close():
+    # geometry from the scene itself: the rendered forearm primitive's far end against the torso ellipsoid
+    from jaco_hand_teleop.camera.hand_scene import ELBOW_CLEARANCE, TORSO_SEMI_AXES, limb_primitives, torso_centre
+    rng = np.random.default_rng(3)
+    near_torsos = 0
+    for _ in range(400):
+        scene = random_scene(rng)
+        if scene.hand is None:
+            continue
+        forearm = next(p for p in limb_primitives(scene) if p.part == Part.FOREARM)
+        elbow = np.asarray(forearm.p1, float)
+        offset = (elbow - np.asarray(torso_centre(scene))) / (np.array(TORSO_SEMI_AXES) + ELBOW_CLEARANCE)
+        assert offset @ offset >= 1.0 - 1e-9
+        near_torsos += scene.torso_depth_offset < 0.15
+    assert near_torsos >= 20  # the torso at nearly the hand's depth stays covered

@@ -26,6 +26,7 @@ TORSO_SEMI_AXES = (0.19, 0.30, 0.12)   # [m] half width, half height, half depth
 HEAD_SEMI_AXES = (0.080, 0.110, 0.095)  # [m]
 SHOULDER_IN_TORSO = (-0.16, -0.24, 0.0)  # [m] right shoulder relative to the torso centre (camera axes)
 HEAD_ABOVE_TORSO = 0.43    # [m] torso centre to head centre, upwards
+ELBOW_CLEARANCE = 0.04     # [m] elbow half-thickness kept clear of the torso surface
 WRIST_EXTENSION_RANGE_DEG = (-75.0, 70.0)   # [deg] flexion (< 0, palm towards the forearm) .. extension (> 0)
 WRIST_DEVIATION_RANGE_DEG = (-35.0, 20.0)   # [deg] ulnar (< 0, towards the little finger) .. radial (> 0)
 MAX_POSE_DRAWS = 1000      # random_scene gives up (ValueError) when no drawn arm pose fits the wrist ranges
@@ -191,7 +192,8 @@ def random_scene(rng: np.random.Generator, distance=(0.5, 1.2), max_angle_deg: f
     to ``forearm_toward_camera_deg`` towards the camera, sideways up to about 22 deg; palm tilt and forearm are
     drawn together and redrawn until the wrist lies within its anatomical ranges (WRIST_EXTENSION_RANGE_DEG,
     WRIST_DEVIATION_RANGE_DEG: see wrist_angles), so the extreme tilts come with the forearms a wrist allows. The
-    torso front is ``torso_depth`` [m] behind the palm.
+    torso front is ``torso_depth`` [m] behind the palm, or farther when the elbow would otherwise be inside the
+    torso (see elbow_clear_torso_depth).
     """
     furniture = bool(rng.random() < 0.8)
     if rng.random() < p_absent:
@@ -213,8 +215,23 @@ def random_scene(rng: np.random.Generator, distance=(0.5, 1.2), max_angle_deg: f
     closed = rng.random() < p_closed
     openness = float(rng.uniform(0.0, 0.15) if closed else rng.uniform(0.85, 1.0))
     orientation, direction = _arm_pose(rng, max_angle_deg, forearm_toward_camera_deg)
-    return Scene(hand=HandPose(position, orientation, openness), forearm_direction=direction,
-                 torso_depth_offset=float(rng.uniform(*torso_depth)),
-                 torso_lateral_offset=(float(rng.uniform(0.1, 0.3)), float(rng.uniform(0.2, 0.4))),
-                 head=bool(rng.random() < 0.9), furniture=furniture)
+    hand = HandPose(position, orientation, openness)
+    depth_offset = float(rng.uniform(*torso_depth))
+    lateral_offset = (float(rng.uniform(0.1, 0.3)), float(rng.uniform(0.2, 0.4)))
+    return Scene(hand=hand, forearm_direction=direction,
+                 torso_depth_offset=max(depth_offset, elbow_clear_torso_depth(hand, direction, lateral_offset)),
+                 torso_lateral_offset=lateral_offset, head=bool(rng.random() < 0.9), furniture=furniture)
+
+
+def elbow_clear_torso_depth(hand: HandPose, forearm_direction: Vec3, lateral_offset: Tuple[float, float]) -> float:
+    """The smallest torso_depth_offset [m] that keeps the elbow (with the forearm's thickness) in front of the
+    torso: a nearer torso would have the forearm end inside the body."""
+    elbow = _forearm(hand, np.asarray(forearm_direction, float) / np.linalg.norm(forearm_direction)).p1
+    semi = np.array(TORSO_SEMI_AXES) + ELBOW_CLEARANCE
+    centre_xy = np.asarray(hand.position[:2], float) + lateral_offset
+    inside = 1.0 - float(np.sum(((elbow[:2] - centre_xy) / semi[:2]) ** 2))
+    if inside <= 0.0:
+        return 0.0  # the elbow is beside the torso: any depth
+    front_to_centre = TORSO_SEMI_AXES[2]
+    return float(elbow[2] + semi[2] * np.sqrt(inside) - front_to_centre - hand.position[2])
 
