@@ -19,23 +19,23 @@ hand_detector:
   thick_radius: 0.03        # [m] parts wider than this (radius) are palm or arm, never a finger
   palm_search_radius: 0.09  # [m] the palm centre is looked for this far from the palm's top
   # Scored choice of the palm among the silhouette's width maxima (bench/calibrate_detector.py, seeds 7 and 8)
-  palm_choice_prior: 3.25   # [score] for the arm prior's pick
-  palm_choice_depth: 9.43   # [score/m] lost per metre behind the object's nearest point
-  palm_choice_height: 20.15 # [score/m] lost per metre below the object's top
+  palm_choice_prior: 2.71   # [score] for the arm prior's pick
+  palm_choice_depth: 9.71   # [score/m] lost per metre behind the object's nearest point
+  palm_choice_height: 14.53 # [score/m] lost per metre below the object's top
   finger_width_ratio: 0.5   # [palm radii] thinner parts are fingers
   forearm_distance_ratio: 1.7  # [palm radii] thick parts farther than this are forearm
   hand_reach_ratio: 3.6     # [palm radii] the hand is looked at within this distance of the palm centre
-  open_reach: 0.0900        # [m] reach beyond the palm centre above which the hand is open
+  open_reach: 0.0839        # [m] reach beyond the palm centre above which the hand is open
   open_reach_scale: 0.01    # [m] reach margin that gives 73 % confidence
-  open_plane_rms: 0.0038       # [m] a hand cut by the image border with a shorter reach is open below this palm
+  open_plane_rms: 0.0022       # [m] a hand cut by the image border with a shorter reach is open below this palm
                             #     plane residual (bench/calibrate_detector.py)
   open_plane_rms_scale: 0.001  # [m] residual margin that gives 73 % confidence
   # Calibrated with bench/calibrate_detector.py (seeds 7 and 8, not the benchmark's seed): the palm centre lies
   # behind the mean visible point of the palm disc, along the viewing ray (half the palm's thickness; for a fist
   # also the curled fingers in front of it). The baseline detector adds palm_offset_open to its depth.
-  palm_offset_open: 0.0173   # [m] open hand
-  palm_offset_closed: 0.0584 # [m] fist, less fist_front_weight times the disc's depth behind the fist's front
-  fist_front_weight: 0.875  # [0..1.5] (the palm centre keeps its distance behind the curled fingers)
+  palm_offset_open: 0.0161   # [m] open hand
+  palm_offset_closed: 0.0509 # [m] fist, less fist_front_weight times the disc's depth behind the fist's front
+  fist_front_weight: 0.762  # [0..1.5] (the palm centre keeps its distance behind the curled fingers)
   plane_rms_scale: 0.006    # [m] plane-fit residual at which orientation confidence halves
   track_window: 0.25        # [m] half-width of the search window around the predicted hand
   track_depth_window: 0.2   # [m] depth half-range of that window

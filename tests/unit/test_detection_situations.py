@@ -68,8 +68,10 @@ def test_fist_with_a_straight_wrist_gets_the_palm_frame_with_less_confidence_tha
 
 
 def test_torso_just_behind_the_hand_does_not_capture_the_palm():
+    # the hand held 7 cm in front of the chest, the forearm hanging down in front of the torso (the default
+    # forearm, down and back, would end inside the body)
     truth, det = _detect(Scene(hand=HandPose((0.0, 0.0, 0.9), openness=1.0), torso_depth_offset=0.07,
-                               torso_lateral_offset=(0.05, 0.15)))
+                               torso_lateral_offset=(0.05, 0.15), forearm_direction=(0.3, 0.95, 0.05)))
     assert det.observation.present
     assert np.linalg.norm(det.observation.position - truth.position) < 0.025
 
@@ -110,11 +112,11 @@ def test_hand_partly_out_of_frame_is_still_found():
     assert np.linalg.norm(det.observation.position - truth.position) < 0.04
 
 
-@pytest.mark.parametrize("openness", [1.0, 0.0])
-def test_hand_with_the_fingers_out_of_the_top_of_the_frame_keeps_open_or_closed(openness):
-    # palm centre 5 px below the top border at 0.8 m: an open hand's fingers (up to ~0.1 m = 70 px above it)
+@pytest.mark.parametrize("openness, v", [(1.0, 5.0), (0.0, 10.0)])
+def test_hand_with_the_fingers_out_of_the_top_of_the_frame_keeps_open_or_closed(openness, v):
+    # palm centre v px below the top border at 0.8 m: an open hand's fingers (up to ~0.14 m = 100 px above it)
     # are out of view, so the reach alone would read it as a fist
-    position = tuple(CAM.back_project(320.0, 5.0, 0.8))
+    position = tuple(CAM.back_project(320.0, v, 0.8))
     truth, det = _detect(Scene(hand=HandPose(position, openness=openness)))
     assert truth.present and det.observation.present
     assert det.openness.reach < DetectorConfig().open_reach  # the reach cannot tell: the palm's flatness does

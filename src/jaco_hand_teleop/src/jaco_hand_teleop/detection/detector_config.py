@@ -34,11 +34,11 @@ class DetectorConfig:
                                 doc="parts with a larger inscribed radius are palm or arm, never a finger")
     palm_search_radius: float = param(0.09, unit="m", low=0.01, high=0.5,
                                       doc="the palm centre is looked for this far from the palm's top")
-    palm_choice_prior: float = param(3.25, low=0.0, high=100.0,
+    palm_choice_prior: float = param(2.71, low=0.0, high=100.0,
                                      doc="score of the arm prior's palm among the silhouette's width maxima")
-    palm_choice_depth: float = param(9.43, unit="1/m", low=0.0, high=1000.0,
+    palm_choice_depth: float = param(9.71, unit="1/m", low=0.0, high=1000.0,
                                      doc="score lost per metre a width maximum lies behind the object's nearest point")
-    palm_choice_height: float = param(20.15, unit="1/m", low=0.0, high=1000.0,
+    palm_choice_height: float = param(14.53, unit="1/m", low=0.0, high=1000.0,
                                       doc="score lost per metre a width maximum lies below the object's top")
     finger_width_ratio: float = param(0.5, low=0.05, high=0.95,
                                       doc="parts thinner than this fraction of the palm radius are fingers")
@@ -46,20 +46,20 @@ class DetectorConfig:
                                           doc="thick parts farther than this many palm radii are forearm")
     hand_reach_ratio: float = param(3.6, low=1.5, high=8.0,
                                     doc="fingers are looked for within this many palm radii of the centre")
-    open_reach: float = param(0.0900, unit="m", low=0.0, high=0.5,
+    open_reach: float = param(0.0839, unit="m", low=0.0, high=0.5,
                               doc="hand reaching farther than this beyond the palm centre is open")
     open_reach_scale: float = param(0.01, unit="m", low=0.0001, high=0.2,
                                     doc="reach distance from the threshold that gives 73 % confidence")
-    open_plane_rms: float = param(0.0038, unit="m", low=0.0, high=0.05,
+    open_plane_rms: float = param(0.0022, unit="m", low=0.0, high=0.05,
                                   doc="a hand cut by the image border with a shorter reach is open when its palm "
                                       "plane fit residual is below this (0: always a fist)")
     open_plane_rms_scale: float = param(0.001, unit="m", low=0.0001, high=0.05,
                                         doc="residual distance from open_plane_rms that gives 73 % confidence")
-    palm_offset_open: float = param(0.0173, unit="m", low=-0.1, high=0.1,
+    palm_offset_open: float = param(0.0161, unit="m", low=-0.1, high=0.1,
                                     doc="palm centre behind the palm disc's visible surface along the viewing ray, open")
-    palm_offset_closed: float = param(0.0584, unit="m", low=-0.1, high=0.1,
+    palm_offset_closed: float = param(0.0509, unit="m", low=-0.1, high=0.1,
                                       doc="palm centre behind the palm disc's visible surface along the viewing ray, fist")
-    fist_front_weight: float = param(0.875, low=0.0, high=1.5,
+    fist_front_weight: float = param(0.762, low=0.0, high=1.5,
                                      doc="share of the palm disc's depth behind a fist's front taken off its offset")
     plane_rms_scale: float = param(0.006, unit="m", low=0.0001, high=0.1,
                                    doc="palm plane fit residual at which orientation confidence halves")

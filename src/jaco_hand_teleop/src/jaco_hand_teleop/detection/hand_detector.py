@@ -130,7 +130,7 @@ class HandDetector:
         examined = 0
         for candidate in itertools.islice(candidates, MAX_REFINED):
             examined += 1
-            parts = extract_hand_parts(image, candidate, cfg)
+            parts = extract_hand_parts(image, candidate, np.sqrt(cam.fx * cam.fy), cfg)
             if parts is None:
                 continue
             radius = parts.palm_radius * parts.surface_depth / np.sqrt(cam.fx * cam.fy)

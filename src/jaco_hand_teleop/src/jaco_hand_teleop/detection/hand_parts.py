@@ -13,6 +13,13 @@ from jaco_hand_teleop.detection.outline_distance import outline_distance
 BORDER_PAD = 64        # [image px] how far a silhouette cut by the image border is taken to go on
 CENTRE_RIDGE = 0.95    # pixels within this fraction of the largest palm radius average into the centre
 CENTRE_SEARCH = 1.0    # [palm radii] the full-resolution centre is looked for this far from the coarse one
+CLIMB_STEPS = 3        # searches, each around the last centre, while the centre moves
+SLAB_WIDTH = 0.85      # a hand stays this fraction as wide as its widest place from the fingers to the palm
+SLAB_REACH = 3.0       # [palm radii] how far towards the forearm the palm is looked for
+SLAB_MIN_SHIFT = 1.0   # [palm radii] nearer wide places are the same palm
+SLAB_SIDE = 0.5        # [palm radii] the walk follows the widest place this far to either side
+SLAB_BACK = 0.5        # [palm radii] palm centre before the walk's last wide place
+SLAB_MIN_TIPS = 0.5    # [palm radii^2] thin area beyond the centre that shows fingertips
 SURFACE_DISC = 0.5     # [palm radii] disc whose median depth is the palm surface depth
 NO_DEPTH = 1e3          # [m] stands for "no coarse neighbour" when looking for the nearest one
 PALM_SAMPLES = 16      # [crop px] the crop is sampled so that the palm radius spans at least this many pixels
@@ -61,7 +68,78 @@ def _candidate_mask(image: DepthImage, candidate: HandCandidate, crop: Tuple[int
     return (depth > 0) & (farthest > 0) & (depth >= nearest - tolerance) & (depth <= farthest + tolerance)
 
 
-def extract_hand_parts(image: DepthImage, candidate: HandCandidate, cfg: DetectorConfig) -> Optional[HandParts]:
+def _thick_parts(mask: np.ndarray, distance: np.ndarray, radius: float, cfg: DetectorConfig) -> np.ndarray:
+    """The parts of ``mask`` thicker than a finger (bool): its morphological opening by a disc of
+    ``cfg.finger_width_ratio`` times the palm ``radius`` [crop px]; ``distance`` is the distance to the outline."""
+    core = (distance > cfg.finger_width_ratio * radius).view(np.uint8)
+    return mask & (cv2.distanceTransform(1 - core, cv2.DIST_L2, 3) <= cfg.finger_width_ratio * radius)
+
+
+def _arm_direction(mask: np.ndarray, distance: np.ndarray, centre: Tuple[float, float], radius: float,
+                   cfg: DetectorConfig) -> Optional[np.ndarray]:
+    """Unit (row, col) direction from ``centre`` [crop px] to the forearm: the mean of the thick parts
+    (thicker than fingers) beyond ``cfg.forearm_distance_ratio`` palm radii, below the centre only with the
+    "below" arm prior (fingers held together are as thick as the arm; straight down when there are none in the
+    crop); None without the prior when there are none."""
+    rows, cols = np.nonzero(mask & (distance > cfg.finger_width_ratio * radius))
+    offsets = np.column_stack((rows - centre[0], cols - centre[1]))
+    arm = np.hypot(offsets[:, 0], offsets[:, 1]) > cfg.forearm_distance_ratio * radius
+    if cfg.arm_prior == "below":
+        arm &= offsets[:, 0] > 0
+        if not arm.any():
+            return np.array([1.0, 0.0])  # none in the crop: the prior's straight down
+    if not arm.any():
+        return None
+    direction = offsets[arm].mean(axis=0)
+    norm = np.linalg.norm(direction)
+    return direction / norm if norm > 1e-9 else None
+
+
+def _palm_towards_forearm(mask: np.ndarray, distance: np.ndarray, thin: np.ndarray, depth: np.ndarray,
+                          width: np.ndarray, best: float, centre: Tuple[float, float], radius: float,
+                          cfg: DetectorConfig) -> Tuple[float, float]:
+    """The palm centre [crop px] of a flat hand with the fingers together: palm and fingers are then one slab
+    as wide as the palm, so the widest place found may be on the fingers. Walking from ``centre`` towards the
+    forearm, the slab stays at least SLAB_WIDTH times as wide as the widest up to its palm end, while from a
+    real palm centre the width drops at the wrist within about a palm radius. The walk's last wide place, less
+    SLAB_BACK radii, is the palm centre when it is more than SLAB_MIN_SHIFT radii away; else ``centre`` stays.
+    Only with fingertips (``thin`` parts) beyond ``centre`` (a fist's forearm may be as wide as the fist), and
+    the walk stops at a depth jump in ``depth`` [m] (onto the body behind the hand)."""
+    direction = _arm_direction(mask, distance, centre, radius, cfg)
+    if direction is None:
+        return centre
+    rows, cols = np.nonzero(thin)
+    tips = ((rows - centre[0]) * direction[0] + (cols - centre[1]) * direction[1] < 0) \
+        & (np.hypot(rows - centre[0], cols - centre[1]) <= SLAB_REACH * radius)
+    if np.count_nonzero(tips) < SLAB_MIN_TIPS * radius * radius:
+        return centre  # no fingertips beyond: a fist, whose forearm may be as wide
+    across = np.array([-direction[1], direction[0]])
+    side = np.arange(-int(SLAB_SIDE * radius), int(SLAB_SIDE * radius) + 1)
+    last = None
+    z_last = float(depth[int(round(centre[0])), int(round(centre[1]))])
+    for t in np.arange(1.0, SLAB_REACH * radius, 1.0):
+        r = np.round(centre[0] + t * direction[0] + side * across[0]).astype(int)
+        c = np.round(centre[1] + t * direction[1] + side * across[1]).astype(int)
+        inside = (r >= 0) & (r < width.shape[0]) & (c >= 0) & (c < width.shape[1])
+        if not inside.any():
+            break
+        values = width[r[inside], c[inside]]
+        k = int(np.argmax(values))
+        if values[k] < SLAB_WIDTH * best:
+            break
+        z = float(depth[r[inside][k], c[inside][k]])
+        if abs(z - z_last) > cfg.jump_base + cfg.jump_per_m2 * z_last * z_last:
+            break  # onto something behind the hand (the body)
+        z_last = z
+        last = (t, float(r[inside][k]), float(c[inside][k]))
+    if last is None or last[0] < SLAB_MIN_SHIFT * radius:
+        return centre
+    t = last[0] - SLAB_BACK * radius  # the walk ends at the wrist side of the palm: its centre is a bit back
+    return centre[0] + t * direction[0], centre[1] + t * direction[1]
+
+
+def extract_hand_parts(image: DepthImage, candidate: HandCandidate, focal: float,
+                       cfg: DetectorConfig) -> Optional[HandParts]:
     """The candidate's :class:`HandParts`, or None when nothing of it is left in the crop. The crop is sampled
     every 1..coarse step image pixels, so that the palm radius spans about PALM_SAMPLES crop pixels."""
     s = image.step
@@ -84,25 +162,41 @@ def extract_hand_parts(image: DepthImage, candidate: HandCandidate, cfg: Detecto
                   last_row + step >= height and mask[-1].any(), last_col + step >= width and mask[:, -1].any())
     distance = outline_distance(mask, open_sides, BORDER_PAD // step)
     grid_r, grid_c = np.ogrid[:mask.shape[0], :mask.shape[1]]
-    near_coarse = ((grid_r - (row - crop[0]) / step) ** 2 + (grid_c - (col - crop[1]) / step) ** 2
-                   <= (CENTRE_SEARCH * radius + s / step) ** 2)
-    peak = np.where(near_coarse & mask, distance * depth, 0)  # [px * m]: compared in metres, not pixels
-    best = float(peak.max())
-    if best <= 0:
-        return None
-    rows, cols = np.nonzero(peak >= CENTRE_RIDGE * best)
-    centre = (float(rows.mean()), float(cols.mean()))
-    radius = float(distance[int(round(centre[0])), int(round(centre[1]))])
-    if radius <= 0:
-        return None
+    centre, reach = ((row - crop[0]) / step, (col - crop[1]) / step), CENTRE_SEARCH * radius + s / step
+    width = np.where(mask, distance * depth, 0)  # [px * m]: compared in metres, not pixels
+    too_wide = cfg.max_palm_radius * focal / step  # [px * m]: wider than any palm (the body behind the hand)
+    for _ in range(CLIMB_STEPS):  # to the widest place near the coarse pick, then on while it widens
+        near = (grid_r - centre[0]) ** 2 + (grid_c - centre[1]) ** 2 <= reach * reach
+        peak = np.where(near & (width <= too_wide), width, 0)
+        best = float(peak.max())
+        if best <= 0:
+            return None
+        rows, cols = np.nonzero(peak >= CENTRE_RIDGE * best)
+        moved = np.hypot(rows.mean() - centre[0], cols.mean() - centre[1])
+        centre = (float(rows.mean()), float(cols.mean()))
+        radius = float(distance[int(round(centre[0])), int(round(centre[1]))])
+        if radius <= 0:
+            return None
+        reach = CENTRE_SEARCH * radius
+        if moved < 1.0:
+            break
+    opened = _thick_parts(mask, distance, radius, cfg)
+    walked = _palm_towards_forearm(mask, distance, mask & ~opened, depth, width, best, centre, radius, cfg)
+    if walked != centre:
+        centre = walked
+        radius = float(distance[int(round(centre[0])), int(round(centre[1]))])
+        if radius <= 0:
+            return None
+        opened = _thick_parts(mask, distance, radius, cfg)
     radial = np.sqrt((grid_r - centre[0]) ** 2 + (grid_c - centre[1]) ** 2).astype(np.float32) / radius
     surface = depth[(radial <= SURFACE_DISC) & mask & (depth > 0)]
     if surface.size == 0:
         return None
-    core = (distance > cfg.finger_width_ratio * radius).view(np.uint8)
-    opened = mask & (cv2.distanceTransform(1 - core, cv2.DIST_L2, 3) <= cfg.finger_width_ratio * radius)
     fingers = mask & ~opened & (radial <= cfg.hand_reach_ratio)
     forearm = opened & (radial > cfg.forearm_distance_ratio)
+    direction = _arm_direction(mask, distance, centre, radius, cfg)
+    if direction is not None:  # only on the forearm's side: fingers held together are as thick
+        forearm &= (grid_r - centre[0]) * direction[0] + (grid_c - centre[1]) * direction[1] > 0
     return HandParts(origin=(crop[0], crop[1]), step=step, depth=depth, mask=mask, distance=distance,
                      centre=centre, palm_radius=radius * step, surface_depth=float(np.median(surface)), fingers=fingers,
                      forearm=forearm, radial=radial)
