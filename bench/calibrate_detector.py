@@ -7,10 +7,12 @@ visible point of the detected palm disc along the viewing ray, and the hand's re
 of open hands, the least-squares offset of fists with its fist_front_weight (see palm_centre in hand_detector.py)
 and the reach threshold that best separates open from closed, as YAML lines for config/detector.yaml. It also
 fits the palm choice weights (palm_choice_*): on the nearest candidate silhouette that has a palm hypothesis
-within GOOD_PALM of the true palm (laterally), a conditional logit makes the good hypotheses win. The benchmark
+from which the detector's full-resolution refinement ends within GOOD_PALM of the true palm (laterally), a
+conditional logit makes those good hypotheses win. The benchmark
 (bench_detector.py) uses seed 2026, which this tool refuses."""
 import argparse
 import itertools
+from dataclasses import replace
 import os
 
 import cv2
@@ -24,6 +26,7 @@ from jaco_hand_teleop.config_loading import load_config, load_yaml_section
 from jaco_hand_teleop.detection.candidate_segmentation import find_candidates
 from jaco_hand_teleop.detection.depth_image import prepare_depth
 from jaco_hand_teleop.detection.detector_config import DetectorConfig
+from jaco_hand_teleop.detection.hand_parts import extract_hand_parts
 from jaco_hand_teleop.detection.hand_detector import MAX_REFINED, HandDetector
 from jaco_hand_teleop.detection.palm_choice import choice_weights
 
@@ -35,13 +38,20 @@ RIDGE = 0.01         # L2 penalty of the palm choice fit (weights in the units o
 
 
 def palm_choice_group(depth_mm: np.ndarray, truth, cfg: DetectorConfig):
-    """(cues N x 3, good N bools) of the nearest candidate with a palm hypothesis near the true palm, or None."""
+    """(cues N x 3, good N bools) of the nearest candidate with a palm hypothesis whose full-resolution palm
+    centre (the detector's refinement started there) lies within GOOD_PALM of the true palm, laterally; or None."""
     cam = KINECT_V1_DEPTH
     image = prepare_depth(depth_mm, cam.width, cam.height, cfg.coarse_step, cfg.min_range, cfg.max_range)
     u, v = cam.project(truth.position)
     for candidate in itertools.islice(find_candidates(image, cam.fx, cam.fy, cfg), MAX_REFINED):
         h = candidate.hypotheses
-        lateral = np.hypot(h.cols * image.step - u, h.rows * image.step - v) * truth.position[2] / cam.fx
+        lateral = np.full(h.rows.size, np.inf)
+        for i, (row, col, radius) in enumerate(zip(h.rows, h.cols, h.radii)):
+            start = replace(candidate, centre=(int(row), int(col)), radius_px=float(radius))
+            parts = extract_hand_parts(image, start, np.sqrt(cam.fx * cam.fy), cfg)
+            if parts is not None:
+                pu, pv = parts.image_pixels(parts.centre[0], parts.centre[1])
+                lateral[i] = np.hypot(pu - u, pv - v) * truth.position[2] / cam.fx
         if (lateral < GOOD_PALM).any():
             return h.cues, lateral < GOOD_PALM
     return None
@@ -89,15 +99,19 @@ def measure(seeds, frames: int, cfg: DetectorConfig):
             centroid = det.pose.disc_centroid
             offset = float((truth.position - centroid) @ centroid) / float(np.linalg.norm(centroid))
             rows.append((truth.is_open, offset, det.openness.reach, det.pose.front_gap, det.openness.cut,
-                         det.pose.plane_rms))
+                         det.pose.plane_rms, det.openness.finger_area))
     return np.array(rows, float), groups
 
 
 def best_threshold(feature: np.ndarray, is_open: np.ndarray) -> float:
-    """Value of ``feature`` that classifies the most samples correctly (open above it)."""
+    """Value of ``feature`` that classifies the most samples correctly (open above it): the middle of the
+    range of such values, the farthest from both classes."""
     candidates = np.sort(feature)
-    accuracy = [np.mean((feature > t) == is_open) for t in candidates]
-    return float(candidates[int(np.argmax(accuracy))])
+    accuracy = np.array([np.mean((feature > t) == is_open) for t in candidates])
+    best = np.nonzero(accuracy == accuracy.max())[0]
+    low = candidates[best[0]]
+    high = candidates[min(best[-1] + 1, candidates.size - 1)]  # the next value is still on the open side
+    return float(0.5 * (low + high))
 
 
 def main():
@@ -120,6 +134,11 @@ def main():
     threshold = best_threshold(rows[:, 2], is_open)
     accuracy = np.mean((rows[:, 2] > threshold) == is_open)
     print(f"  open_reach: {threshold:.4f}   # {100 * accuracy:.1f} % of these hands classified right")
+    reaching = rows[:, 2] > threshold
+    fingers = best_threshold(rows[reaching, 6], is_open[reaching])
+    accuracy = np.mean((rows[reaching, 6] > fingers) == is_open[reaching])
+    print(f"  open_finger_area: {fingers:.2f}   # {100 * accuracy:.1f} % of the {np.count_nonzero(reaching)} hands"
+          f" reaching farther")
     cut = (rows[:, 4] > 0.5) & (rows[:, 2] <= threshold)
     if cut.any():
         flat = best_threshold(-rows[cut, 5], is_open[cut])

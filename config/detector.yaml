@@ -18,15 +18,18 @@ hand_detector:
   arm_prior: below          # below: the arm leaves the raised hand downwards in the image; none
   thick_radius: 0.03        # [m] parts wider than this (radius) are palm or arm, never a finger
   palm_search_radius: 0.09  # [m] the palm centre is looked for this far from the palm's top
-  # Scored choice of the palm among the silhouette's width maxima (bench/calibrate_detector.py, seeds 7 and 8)
+  # Scored choice of the palm among the silhouette's width maxima (bench/calibrate_detector.py, seeds 7 and 8:
+  # 93.9 % of the silhouettes refine to the right palm with these, 94.3 % with its own fit 1.75/7.58/23.3,
+  # which loses hands cut by the image border: these kept)
   palm_choice_prior: 2.71   # [score] for the arm prior's pick
   palm_choice_depth: 9.71   # [score/m] lost per metre behind the object's nearest point
   palm_choice_height: 14.53 # [score/m] lost per metre below the object's top
   finger_width_ratio: 0.5   # [palm radii] thinner parts are fingers
   forearm_distance_ratio: 1.7  # [palm radii] thick parts farther than this are forearm
   hand_reach_ratio: 3.6     # [palm radii] the hand is looked at within this distance of the palm centre
-  open_reach: 0.0839        # [m] reach beyond the palm centre above which the hand is open
+  open_reach: 0.0867        # [m] reach beyond the palm centre above which the hand is open
   open_reach_scale: 0.01    # [m] reach margin that gives 73 % confidence
+  open_finger_area: 0.94     # [palm radii^2] thin (finger) area an open hand shows at least (~4 typical)
   open_plane_rms: 0.0022       # [m] a hand cut by the image border with a shorter reach is open below this palm
                             #     plane residual (bench/calibrate_detector.py)
   open_plane_rms_scale: 0.001  # [m] residual margin that gives 73 % confidence
@@ -34,8 +37,8 @@ hand_detector:
   # behind the mean visible point of the palm disc, along the viewing ray (half the palm's thickness; for a fist
   # also the curled fingers in front of it). The baseline detector adds palm_offset_open to its depth.
   palm_offset_open: 0.0161   # [m] open hand
-  palm_offset_closed: 0.0509 # [m] fist, less fist_front_weight times the disc's depth behind the fist's front
-  fist_front_weight: 0.762  # [0..1.5] (the palm centre keeps its distance behind the curled fingers)
+  palm_offset_closed: 0.0520 # [m] fist, less fist_front_weight times the disc's depth behind the fist's front
+  fist_front_weight: 0.799  # [0..1.5] (the palm centre keeps its distance behind the curled fingers)
   plane_rms_scale: 0.006    # [m] plane-fit residual at which orientation confidence halves
   track_window: 0.25        # [m] half-width of the search window around the predicted hand
   track_depth_window: 0.2   # [m] depth half-range of that window

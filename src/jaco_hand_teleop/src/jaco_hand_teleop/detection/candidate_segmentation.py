@@ -3,7 +3,7 @@ joined to the body through the arm) cut to depth bands behind their nearest poin
 inscribed (palm) radius fit a hand."""
 import heapq
 import itertools
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Iterator, List, Optional, Tuple
 
 import cv2
@@ -155,7 +155,7 @@ class _Evaluator:
         if not self.cfg.min_palm_radius <= radius <= self.cfg.max_palm_radius:
             return None
         full_box = (box[0] + wr0, box[1] + wc0, box[2] + wr0, box[3] + wc0)
-        hypotheses = PalmHypotheses(rows=local.rows + full_box[0], cols=local.cols + full_box[1], cues=local.cues)
+        hypotheses = replace(local, rows=local.rows + full_box[0], cols=local.cols + full_box[1])
         return HandCandidate(box=full_box, mask=sub, near=near, far=float(z.max()), area=area,
                              palm_radius=radius, radius_px=float(dist[row, col]),
                              centre=(full_box[0] + int(row), full_box[1] + int(col)), hypotheses=hypotheses)

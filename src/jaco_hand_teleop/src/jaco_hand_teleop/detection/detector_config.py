@@ -46,10 +46,12 @@ class DetectorConfig:
                                           doc="thick parts farther than this many palm radii are forearm")
     hand_reach_ratio: float = param(3.6, low=1.5, high=8.0,
                                     doc="fingers are looked for within this many palm radii of the centre")
-    open_reach: float = param(0.0839, unit="m", low=0.0, high=0.5,
+    open_reach: float = param(0.0867, unit="m", low=0.0, high=0.5,
                               doc="hand reaching farther than this beyond the palm centre is open")
     open_reach_scale: float = param(0.01, unit="m", low=0.0001, high=0.2,
                                     doc="reach distance from the threshold that gives 73 % confidence")
+    open_finger_area: float = param(0.94, unit="palm radii^2", low=0.0, high=10.0,
+                                    doc="a hand reaching beyond open_reach is open only with this much finger area")
     open_plane_rms: float = param(0.0022, unit="m", low=0.0, high=0.05,
                                   doc="a hand cut by the image border with a shorter reach is open when its palm "
                                       "plane fit residual is below this (0: always a fist)")
@@ -57,9 +59,9 @@ class DetectorConfig:
                                         doc="residual distance from open_plane_rms that gives 73 % confidence")
     palm_offset_open: float = param(0.0161, unit="m", low=-0.1, high=0.1,
                                     doc="palm centre behind the palm disc's visible surface along the viewing ray, open")
-    palm_offset_closed: float = param(0.0509, unit="m", low=-0.1, high=0.1,
+    palm_offset_closed: float = param(0.0520, unit="m", low=-0.1, high=0.1,
                                       doc="palm centre behind the palm disc's visible surface along the viewing ray, fist")
-    fist_front_weight: float = param(0.762, low=0.0, high=1.5,
+    fist_front_weight: float = param(0.799, low=0.0, high=1.5,
                                      doc="share of the palm disc's depth behind a fist's front taken off its offset")
     plane_rms_scale: float = param(0.006, unit="m", low=0.0001, high=0.1,
                                    doc="palm plane fit residual at which orientation confidence halves")

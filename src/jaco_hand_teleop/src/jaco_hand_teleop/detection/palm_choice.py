@@ -10,6 +10,7 @@ from jaco_hand_teleop.detection.detector_config import DetectorConfig
 PEAK_KERNEL = np.ones((3, 3), np.uint8)
 PEAK_SPACING = 0.5   # [own radii] a width maximum this close to a wider one is the same hypothesis
 MAX_PEAKS = 40       # widest local maxima considered before spacing them out
+PRIOR_WIDTH_SHARE = 0.9  # places this nearly as wide as the widest near the top count as widest
 
 
 def top_of_hand(radius: np.ndarray, metres_per_px: np.ndarray, cfg: DetectorConfig) -> Tuple[int, int]:
@@ -25,9 +26,10 @@ def top_of_hand(radius: np.ndarray, metres_per_px: np.ndarray, cfg: DetectorConf
             reach = cfg.palm_search_radius / metres_per_px[top, top_col]
             below = radius[top:top + int(reach) + 1]  # rows above the top are thinner: they never win
             rows, cols = np.ogrid[:below.shape[0], :below.shape[1]]
-            near_top = rows ** 2 + (cols - top_col) ** 2 <= reach * reach
-            row, col = divmod(int(np.argmax(np.where(near_top, below, 0))), below.shape[1])
-            return top + row, col
+            near_top = np.where(rows ** 2 + (cols - top_col) ** 2 <= reach * reach, below, 0)
+            wide_rows = np.nonzero((near_top >= PRIOR_WIDTH_SHARE * near_top.max()).any(axis=1))[0]
+            row = int(wide_rows[0])  # the highest of the widest places: a fist is no wider than its forearm
+            return top + row, int(np.argmax(near_top[row]))
     return divmod(int(np.argmax(radius)), radius.shape[1])
 
 
@@ -53,6 +55,7 @@ class PalmHypotheses:
     rows: np.ndarray  # [px] of each hypothesis (int)
     cols: np.ndarray  # [px]
     cues: np.ndarray  # N x 3: (1 if the arm prior's pick else 0, [m] behind the nearest point, [m] below the top)
+    radii: np.ndarray  # [px] inscribed radius at each hypothesis
 
 
 def palm_hypotheses(radius: np.ndarray, metres_per_px: np.ndarray, depth: np.ndarray,
@@ -70,7 +73,7 @@ def palm_hypotheses(radius: np.ndarray, metres_per_px: np.ndarray, depth: np.nda
     cues[:, 0] = (rows == prior[0]) & (cols == prior[1])
     cues[:, 1] = depth[rows, cols] - depth[depth > 0].min()
     cues[:, 2] = (rows - top) * metres_per_px[rows, cols]
-    return PalmHypotheses(rows=rows, cols=cols, cues=cues)
+    return PalmHypotheses(rows=rows, cols=cols, cues=cues, radii=radius[rows, cols] / metres_per_px[rows, cols])
 
 
 def choice_weights(cfg: DetectorConfig) -> np.ndarray:
