@@ -81,16 +81,16 @@ def _arm_direction(mask: np.ndarray, distance: np.ndarray, centre: Tuple[float, 
     (thicker than fingers) beyond ``cfg.forearm_distance_ratio`` palm radii, below the centre only with the
     "below" arm prior (fingers held together are as thick as the arm; straight down when there are none in the
     crop); None without the prior when there are none."""
-    rows, cols = np.nonzero(mask & (distance > cfg.finger_width_ratio * radius))
-    offsets = np.column_stack((rows - centre[0], cols - centre[1]))
-    arm = np.hypot(offsets[:, 0], offsets[:, 1]) > cfg.forearm_distance_ratio * radius
+    grid_r, grid_c = np.ogrid[:mask.shape[0], :mask.shape[1]]
+    below = grid_r - centre[0]
+    arm = mask & (distance > cfg.finger_width_ratio * radius) \
+        & (below ** 2 + (grid_c - centre[1]) ** 2 > (cfg.forearm_distance_ratio * radius) ** 2)
     if cfg.arm_prior == "below":
-        arm &= offsets[:, 0] > 0
-        if not arm.any():
-            return np.array([1.0, 0.0])  # none in the crop: the prior's straight down
-    if not arm.any():
-        return None
-    direction = offsets[arm].mean(axis=0)
+        arm &= below > 0
+    moments = cv2.moments(arm.view(np.uint8), binaryImage=True)
+    if moments["m00"] == 0:
+        return np.array([1.0, 0.0]) if cfg.arm_prior == "below" else None  # below: the prior's straight down
+    direction = np.array([moments["m01"] / moments["m00"] - centre[0], moments["m10"] / moments["m00"] - centre[1]])
     norm = np.linalg.norm(direction)
     return direction / norm if norm > 1e-9 else None
 
@@ -115,25 +115,24 @@ def _palm_towards_forearm(mask: np.ndarray, distance: np.ndarray, thin: np.ndarr
         return centre  # no fingertips beyond: a fist, whose forearm may be as wide
     across = np.array([-direction[1], direction[0]])
     side = np.arange(-int(SLAB_SIDE * radius), int(SLAB_SIDE * radius) + 1)
-    last = None
-    z_last = float(depth[int(round(centre[0])), int(round(centre[1]))])
-    for t in np.arange(1.0, SLAB_REACH * radius, 1.0):
-        r = np.round(centre[0] + t * direction[0] + side * across[0]).astype(int)
-        c = np.round(centre[1] + t * direction[1] + side * across[1]).astype(int)
-        inside = (r >= 0) & (r < width.shape[0]) & (c >= 0) & (c < width.shape[1])
-        if not inside.any():
-            break
-        values = width[r[inside], c[inside]]
-        k = int(np.argmax(values))
-        if values[k] < SLAB_WIDTH * best:
-            break
-        z = float(depth[r[inside][k], c[inside][k]])
-        if abs(z - z_last) > cfg.jump_base + cfg.jump_per_m2 * z_last * z_last:
-            break  # onto something behind the hand (the body)
-        z_last = z
-        last = (t, float(r[inside][k]), float(c[inside][k]))
-    if last is None or last[0] < SLAB_MIN_SHIFT * radius:
+    steps = np.arange(1.0, SLAB_REACH * radius, 1.0)  # [crop px] along the walk
+    if steps.size == 0:
         return centre
+    rows = np.round(centre[0] + steps[:, None] * direction[0] + side * across[0]).astype(int)
+    cols = np.round(centre[1] + steps[:, None] * direction[1] + side * across[1]).astype(int)
+    inside = (rows >= 0) & (rows < width.shape[0]) & (cols >= 0) & (cols < width.shape[1])
+    rows, cols = np.clip(rows, 0, width.shape[0] - 1), np.clip(cols, 0, width.shape[1] - 1)
+    values = np.where(inside, width[rows, cols], -np.inf)
+    widest = np.argmax(values, axis=1)  # the widest place across each step
+    index = np.arange(steps.size)
+    z = depth[rows[index, widest], cols[index, widest]].astype(np.float64)
+    z_before = np.concatenate(([float(depth[int(round(centre[0])), int(round(centre[1]))])], z[:-1]))
+    stop = ~inside.any(axis=1) | (values[index, widest] < SLAB_WIDTH * best) \
+        | (np.abs(z - z_before) > cfg.jump_base + cfg.jump_per_m2 * z_before * z_before)  # a jump: the body
+    walked = int(np.argmax(stop)) if stop.any() else steps.size
+    if walked == 0 or steps[walked - 1] < SLAB_MIN_SHIFT * radius:
+        return centre
+    last = (steps[walked - 1],)
     t = last[0] - SLAB_BACK * radius  # the walk ends at the wrist side of the palm: its centre is a bit back
     return centre[0] + t * direction[0], centre[1] + t * direction[1]
 
@@ -166,12 +165,16 @@ def extract_hand_parts(image: DepthImage, candidate: HandCandidate, focal: float
     width = np.where(mask, distance * depth, 0)  # [px * m]: compared in metres, not pixels
     too_wide = cfg.max_palm_radius * focal / step  # [px * m]: wider than any palm (the body behind the hand)
     for _ in range(CLIMB_STEPS):  # to the widest place near the coarse pick, then on while it widens
-        near = (grid_r - centre[0]) ** 2 + (grid_c - centre[1]) ** 2 <= reach * reach
-        peak = np.where(near & (width <= too_wide), width, 0)
-        best = float(peak.max())
+        r0, c0 = max(int(centre[0] - reach), 0), max(int(centre[1] - reach), 0)
+        r1, c1 = int(centre[0] + reach) + 2, int(centre[1] + reach) + 2
+        window = width[r0:r1, c0:c1]
+        near = (grid_r[r0:r1] - centre[0]) ** 2 + (grid_c[:, c0:c1] - centre[1]) ** 2 <= reach * reach
+        peak = np.where(near & (window <= too_wide), window, 0)
+        best = float(peak.max()) if peak.size else 0.0
         if best <= 0:
             return None
         rows, cols = np.nonzero(peak >= CENTRE_RIDGE * best)
+        rows, cols = rows + r0, cols + c0
         moved = np.hypot(rows.mean() - centre[0], cols.mean() - centre[1])
         centre = (float(rows.mean()), float(cols.mean()))
         radius = float(distance[int(round(centre[0])), int(round(centre[1]))])
