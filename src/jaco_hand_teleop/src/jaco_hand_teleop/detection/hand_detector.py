@@ -2,7 +2,7 @@
 first and over the whole image when that fails."""
 import itertools
 from dataclasses import dataclass
-from typing import Iterable, List, Optional, Tuple
+from typing import Iterable, Iterator, Optional, Tuple
 
 import numpy as np
 
@@ -75,10 +75,9 @@ class HandDetector:
         prediction = self.tracker.predict(stamp)
         found, considered, tracked = None, 0, False
         if prediction is not None:
-            candidates = list(find_candidates(image, cam.fx, cam.fy, cfg,
-                                              *self._window(prediction, image.step, image.coarse.shape)))
-            considered = len(candidates)
-            found, _ = self._first_hand(image, self._near_prediction(candidates, prediction, image.step))
+            candidates = find_candidates(image, cam.fx, cam.fy, cfg,
+                                         *self._window(prediction, image.step, image.coarse.shape))
+            found, considered = self._first_hand(image, self._near_prediction(candidates, prediction, image.step))
             tracked = found is not None
         if found is None:
             found, examined = self._first_hand(image, find_candidates(image, cam.fx, cam.fy, cfg))
@@ -110,18 +109,15 @@ class HandDetector:
                   int(np.clip(row + half_r + 1, 0, shape[0])), int(np.clip(col + half_c + 1, 0, shape[1])))
         return window, (z - prediction.depth_window, z + prediction.depth_window)
 
-    def _near_prediction(self, candidates: List[HandCandidate], prediction: TrackPrediction,
-                         step: int) -> List[HandCandidate]:
-        """The candidates whose coarse palm centre is within the track's jump limit, closest first."""
+    def _near_prediction(self, candidates: Iterable[HandCandidate], prediction: TrackPrediction,
+                         step: int) -> Iterator[HandCandidate]:
+        """The ``candidates`` (nearest first, lazily) whose coarse palm centre is within the track's jump limit."""
         cam = self.intrinsics
-        scored = []
         for candidate in candidates:
             row, col = candidate.centre
             point = cam.back_project(col * step, row * step, candidate.near)
-            gap = float(np.linalg.norm(point - prediction.position))
-            if gap <= prediction.max_jump:
-                scored.append((gap, candidate))
-        return [c for _, c in sorted(scored, key=lambda pair: pair[0])]
+            if float(np.linalg.norm(point - prediction.position)) <= prediction.max_jump:
+                yield candidate
 
     def _first_hand(self, image, candidates: Iterable[HandCandidate]):
         """((parts, openness, pose) of the first of the first MAX_REFINED ``candidates`` that holds up at full

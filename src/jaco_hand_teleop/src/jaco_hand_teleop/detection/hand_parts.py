@@ -14,12 +14,12 @@ BORDER_PAD = 64        # [image px] how far a silhouette cut by the image border
 CENTRE_RIDGE = 0.95    # pixels within this fraction of the largest palm radius average into the centre
 CENTRE_SEARCH = 1.0    # [palm radii] the full-resolution centre is looked for this far from the coarse one
 CLIMB_STEPS = 3        # searches, each around the last centre, while the centre moves
-SLAB_WIDTH = 0.85      # a hand stays this fraction as wide as its widest place from the fingers to the palm
+SLAB_WIDTH = 0.8       # a hand stays this fraction as wide as its widest place from the fingers to the palm
 SLAB_REACH = 3.0       # [palm radii] how far towards the forearm the palm is looked for
 SLAB_MIN_SHIFT = 1.0   # [palm radii] nearer wide places are the same palm
 SLAB_SIDE = 0.5        # [palm radii] the walk follows the widest place this far to either side
 SLAB_BACK = 0.5        # [palm radii] palm centre before the walk's last wide place
-SLAB_MIN_TIPS = 0.5    # [palm radii^2] thin area beyond the centre that shows fingertips
+SLAB_MIN_TIPS = 0.3    # [palm radii^2] thin area beyond the centre that shows fingertips
 SURFACE_DISC = 0.5     # [palm radii] disc whose median depth is the palm surface depth
 NO_DEPTH = 1e3          # [m] stands for "no coarse neighbour" when looking for the nearest one
 PALM_SAMPLES = 16      # [crop px] the crop is sampled so that the palm radius spans at least this many pixels
@@ -95,22 +95,21 @@ def _arm_direction(mask: np.ndarray, distance: np.ndarray, centre: Tuple[float, 
     return direction / norm if norm > 1e-9 else None
 
 
-def _palm_towards_forearm(mask: np.ndarray, distance: np.ndarray, thin: np.ndarray, depth: np.ndarray,
+def _palm_towards_forearm(direction: Optional[np.ndarray], thin: np.ndarray, depth: np.ndarray,
                           width: np.ndarray, best: float, centre: Tuple[float, float], radius: float,
                           cfg: DetectorConfig) -> Tuple[float, float]:
     """The palm centre [crop px] of a flat hand with the fingers together: palm and fingers are then one slab
-    as wide as the palm, so the widest place found may be on the fingers. Walking from ``centre`` towards the
-    forearm, the slab stays at least SLAB_WIDTH times as wide as the widest up to its palm end, while from a
+    as wide as the palm, so the widest place found may be on the fingers. Walking from ``centre`` along the
+    forearm's ``direction`` (unit, rows/cols; None: no walk), the slab stays at least SLAB_WIDTH times as wide as the widest up to its palm end, while from a
     real palm centre the width drops at the wrist within about a palm radius. The walk's last wide place, less
     SLAB_BACK radii, is the palm centre when it is more than SLAB_MIN_SHIFT radii away; else ``centre`` stays.
     Only with fingertips (``thin`` parts) beyond ``centre`` (a fist's forearm may be as wide as the fist), and
     the walk stops at a depth jump in ``depth`` [m] (onto the body behind the hand)."""
-    direction = _arm_direction(mask, distance, centre, radius, cfg)
     if direction is None:
         return centre
-    rows, cols = np.nonzero(thin)
-    tips = ((rows - centre[0]) * direction[0] + (cols - centre[1]) * direction[1] < 0) \
-        & (np.hypot(rows - centre[0], cols - centre[1]) <= SLAB_REACH * radius)
+    grid_r, grid_c = np.ogrid[:thin.shape[0], :thin.shape[1]]
+    rows, cols = grid_r - centre[0], grid_c - centre[1]
+    tips = thin & (rows * direction[0] + cols * direction[1] < 0) & (rows ** 2 + cols ** 2 <= (SLAB_REACH * radius) ** 2)
     if np.count_nonzero(tips) < SLAB_MIN_TIPS * radius * radius:
         return centre  # no fingertips beyond: a fist, whose forearm may be as wide
     across = np.array([-direction[1], direction[0]])
@@ -184,20 +183,21 @@ def extract_hand_parts(image: DepthImage, candidate: HandCandidate, focal: float
         if moved < 1.0:
             break
     opened = _thick_parts(mask, distance, radius, cfg)
-    walked = _palm_towards_forearm(mask, distance, mask & ~opened, depth, width, best, centre, radius, cfg)
+    direction = _arm_direction(mask, distance, centre, radius, cfg)
+    walked = _palm_towards_forearm(direction, mask & ~opened, depth, width, best, centre, radius, cfg)
     if walked != centre:
         centre = walked
         radius = float(distance[int(round(centre[0])), int(round(centre[1]))])
         if radius <= 0:
             return None
         opened = _thick_parts(mask, distance, radius, cfg)
+        direction = _arm_direction(mask, distance, centre, radius, cfg)
     radial = np.sqrt((grid_r - centre[0]) ** 2 + (grid_c - centre[1]) ** 2).astype(np.float32) / radius
     surface = depth[(radial <= SURFACE_DISC) & mask & (depth > 0)]
     if surface.size == 0:
         return None
     fingers = mask & ~opened & (radial <= cfg.hand_reach_ratio)
     forearm = opened & (radial > cfg.forearm_distance_ratio)
-    direction = _arm_direction(mask, distance, centre, radius, cfg)
     if direction is not None:  # only on the forearm's side: fingers held together are as thick
         forearm &= (grid_r - centre[0]) * direction[0] + (grid_c - centre[1]) * direction[1] > 0
     return HandParts(origin=(crop[0], crop[1]), step=step, depth=depth, mask=mask, distance=distance,
