@@ -1,12 +1,12 @@
 <launch>
   <!-- The `make demo` session, headless: synthetic Kinect -> hand detector -> regulator -> PyBullet Jaco, with
        robot_state_publisher for tf and session_report, which prints what happened and ends the launch.
-       roslaunch launch/demo.launch [mode:=tracking|joystick] [real_time_factor:=1.0] [gui:=true] [rviz:=true] -->
+       roslaunch launch/demo.launch [mode:=tracking|joystick] [real_time_factor:=0.5] [gui:=true] [rviz:=true] -->
   <arg name="variant" default="j2n6s300"/>
   <arg name="mode" default="tracking"/>
   <arg name="gui" default="false" doc="PyBullet window (needs a display)"/>
   <arg name="rviz" default="false" doc="rviz with the arm, the palm/target/tool markers and the cube (needs a display)"/>
-  <arg name="real_time_factor" default="0.5" doc="simulated seconds per wall second: 0.5 leaves the synthetic camera and the detector enough of two cores (1.0 needs a quiet machine)"/>
+  <arg name="real_time_factor" default="1.0" doc="simulated seconds per wall second: 1.0 is real time; 0.5 gives the synthetic camera and the detector more of a busy machine"/>
   <arg name="duration" default="32.0" doc="[s] simulated length of the session (the routine takes ~30 s)"/>
   <arg name="report" default="$(dirname)/../out/demo_report.json"/>
   <arg name="session_report" default="true" doc="false: no report node (the launch then runs until stopped)"/>

@@ -2,7 +2,7 @@
 """`make demo`: run launch/demo.launch headless and report how the session went (exit 1 if it failed).
 
 The terminal shows the session report, the routine's phases, warnings and errors; the whole roslaunch output goes
-to out/demo.log. Arguments are passed to roslaunch (e.g. `mode:=joystick real_time_factor:=1.0 rviz:=true`);
+to out/demo.log. Arguments are passed to roslaunch (e.g. `mode:=joystick real_time_factor:=0.5 rviz:=true`);
 `--verbose` shows everything."""
 import json
 import os
