@@ -25,7 +25,7 @@ hw_interface:
     object_position: [0.25, -0.45]  # [m] (x, y) of the cube on the table
     object_size: 0.05         # [m] cube edge
     object_mass: 0.05         # [kg]
-    friction: 1.5             # [-] lateral friction of fingers, cube and table
+    friction: 2.5             # [-] lateral friction of the finger pads (rubber), cube and table
   kinova:
     sdk_path: /opt/kinova/API/USBCommandLayerUbuntu.so  # Kinova's SDK library
     serial: ""                # arm serial number; empty = the first arm found

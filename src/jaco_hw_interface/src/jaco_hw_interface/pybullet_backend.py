@@ -34,7 +34,7 @@ class PyBulletConfig:
     object_position: tuple = param((0.25, -0.45), unit="m", length=2, doc="graspable cube (x, y) on the table")
     object_size: float = param(0.05, unit="m", low=0.01, high=0.2, doc="cube edge")
     object_mass: float = param(0.05, unit="kg", low=0.001, high=2.0)
-    friction: float = param(1.5, low=0.0, high=10.0, doc="lateral friction of fingers, cube and table")
+    friction: float = param(2.5, low=0.0, high=10.0, doc="lateral friction of the finger pads, cube and table")
 
 
 @register_backend("pybullet")
