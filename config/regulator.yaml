@@ -2,7 +2,8 @@
 # jaco_hand_teleop/control/regulator_config.py. Loaded as the node's private parameters (launch/regulator.launch).
 regulator:
   # --- robot model
-  urdf: j2n6s300                 # jaco_description variant (j2n6s300, jaco_v1, thesis) or a URDF file path
+  urdf: j2n6s300                 # robot_description (the parameter robot_state_publisher reads), a
+                                 # jaco_description variant (j2n6s300, jaco_v1, thesis) or a URDF file path
   base_link: j2n6s300_link_base  # chain base link (the command's and markers' frame)
   tip_link: j2n6s300_end_effector  # chain tip link (the tool)
   # --- loop

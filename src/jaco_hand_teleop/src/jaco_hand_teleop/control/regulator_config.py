@@ -14,7 +14,8 @@ class RegulatorConfig:
     """Regulator parameters; see config/regulator.yaml for what each one means."""
 
     # robot model
-    urdf: str = param("j2n6s300", doc="a jaco_description variant name or a URDF file path")
+    urdf: str = param("j2n6s300", doc="robot_description (the parameter), a jaco_description variant name or "
+                                      "a URDF file path")
     base_link: str = param("j2n6s300_link_base")
     tip_link: str = param("j2n6s300_end_effector")
     # loop
