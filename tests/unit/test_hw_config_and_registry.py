@@ -95,3 +95,14 @@ def test_pacer_keeps_the_schedule_after_a_late_cycle_and_reanchors_after_a_stall
     clock.now += 0.05  # a stall: no burst of catch-up cycles afterwards
     woke = [round(pacer.wait(), 9) for _ in range(3)]
     assert woke == [0.1, 0.11, 0.12] and pacer.overruns == 1
+
+
+def test_the_shipped_udev_rule_is_the_one_the_no_jaco_message_names(monkeypatch):
+    from jaco_hw_interface import usb_discovery
+    root = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
+    with open(os.path.join(root, usb_discovery.UDEV_RULE_FILE)) as f:
+        rules = [line.strip() for line in f if line.strip() and not line.startswith("#")]
+    assert rules == [usb_discovery.UDEV_RULE]
+    monkeypatch.setattr(usb_discovery, "find_kinova_devices", lambda: [])
+    with pytest.raises(usb_discovery.HardwareError, match="10-kinova-arm.rules"):
+        usb_discovery.require_kinova_device()

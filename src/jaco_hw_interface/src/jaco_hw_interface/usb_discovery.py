@@ -5,6 +5,7 @@ from jaco_hand_teleop.errors import HardwareError
 
 KINOVA_VENDOR_ID = 0x22CD
 UDEV_RULE = 'SUBSYSTEM=="usb", ATTR{idVendor}=="22cd", MODE="0666"'
+UDEV_RULE_FILE = "src/jaco_hw_interface/udev/10-kinova-arm.rules"  # the rule, shipped, with how to install it
 
 
 def find_kinova_devices() -> List[str]:
@@ -24,5 +25,5 @@ def require_kinova_device() -> List[str]:
     found = find_kinova_devices()
     if not found:
         raise HardwareError(f"no Jaco on USB (vendor 0x{KINOVA_VENDOR_ID:04x}): check power and cable, and the udev "
-                            f"rule {UDEV_RULE} in /etc/udev/rules.d/10-kinova-arm.rules")
+                            f"rule {UDEV_RULE} (copy {UDEV_RULE_FILE} to /etc/udev/rules.d/)")
     return found

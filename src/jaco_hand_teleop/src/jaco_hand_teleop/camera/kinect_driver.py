@@ -20,7 +20,8 @@ _DEPTH_11BIT = 0          # freenect_depth_format
 _VIDEO_RGB = 0            # freenect_video_format
 _DEVICE_CAMERA = 0x04     # freenect_device_flags: the camera only (not the motor or the microphones)
 NO_KINECT_HINT = ("plug in a Kinect v1 (USB 045e:02ae) with its power supply and check `lsusb` and the udev "
-                  "permissions, or set FAKENECT_PATH to a fakenect dump directory to play one back")
+                  "permissions (Debian's libfreenect0.5 installs /lib/udev/rules.d/60-libfreenect0.5.rules), or set "
+                  "FAKENECT_PATH to a fakenect dump directory to play one back")
 
 
 class FrameMode(ctypes.Structure):
