@@ -48,6 +48,7 @@ static struct {
     int fifo;                           /* queued points */
     double fifo_velocity[FIFO_POINTS][7];
     double last_update;                 /* [s] monotonic */
+    double moved_until;                 /* [s] end of the last motion played */
     int max_fifo;
     int sends, get_devices_calls;
     int fault_start1015, fault_nodevice, fault_comm1022, fault_reinitfail, comm_down;
@@ -93,11 +94,13 @@ static void advance(void) {
     while (elapsed > 0.0 && S.fifo > 0) {
         double dt = elapsed < POINT_DURATION ? elapsed : POINT_DURATION;
         for (int j = 0; j < 7; j++) { S.velocity[j] = S.fifo_velocity[0][j]; S.angles[j] += S.velocity[j] * dt; }
+        S.moved_until = t - elapsed + dt;
         elapsed -= POINT_DURATION;
         S.fifo--;
         memmove(S.fifo_velocity[0], S.fifo_velocity[1], sizeof(S.fifo_velocity[0]) * S.fifo);
     }
-    if (S.fifo == 0) memset(S.velocity, 0, sizeof S.velocity);
+    /* like the arm's encoder velocity: the FIFO running dry for less than a point is no stop yet */
+    if (S.fifo == 0 && t - S.moved_until > POINT_DURATION) memset(S.velocity, 0, sizeof S.velocity);
     for (int f = 0; f < 3; f++) {
         float step = FINGER_SPEED * (float)(t - S.last_update), d = S.finger_target[f] - S.fingers[f];
         S.fingers[f] += fabsf(d) < step ? d : (d > 0 ? step : -step);
