@@ -3,12 +3,11 @@
 temporary directory, runs the command it is given with FAKENECT_PATH set to it, and removes the dump after."""
 import os
 import shutil
-import signal
-import subprocess
 import sys
 import tempfile
 
 from camera_test_scenes import FRAMES, RATE_HZ, reference_frames, scene_of_frame
+from child_process import run_forwarding_signals
 from jaco_hand_teleop.camera.fakenect_dump import write_fakenect_dump
 
 
@@ -17,10 +16,7 @@ def main() -> int:
     try:
         refs = reference_frames()
         write_fakenect_dump(directory, ((i / RATE_HZ,) + refs[scene_of_frame(i)] for i in range(FRAMES)))
-        child = subprocess.Popen(sys.argv[1:], env=dict(os.environ, FAKENECT_PATH=directory))
-        for sig in (signal.SIGINT, signal.SIGTERM):
-            signal.signal(sig, lambda signum, _frame: child.send_signal(signum))
-        return child.wait()
+        return run_forwarding_signals(sys.argv[1:], env=dict(os.environ, FAKENECT_PATH=directory))
     finally:
         shutil.rmtree(directory, ignore_errors=True)
 

@@ -3,10 +3,11 @@
 the real C ABI) into a temporary directory and runs the node it is given with ~kinova/sdk_path pointing at it."""
 import os
 import shutil
-import signal
 import subprocess
 import sys
 import tempfile
+
+from child_process import run_forwarding_signals
 
 SOURCE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "unit", "fake_kinova_sdk", "fake_kinova_sdk.c")
 
@@ -16,10 +17,7 @@ def main() -> int:
     try:
         library = os.path.join(directory, "fake.so")
         subprocess.run(["gcc", "-Wall", "-Werror", "-shared", "-fPIC", "-o", library, SOURCE, "-lm"], check=True)
-        child = subprocess.Popen(sys.argv[1:] + [f"_kinova/sdk_path:={library}"])
-        for sig in (signal.SIGINT, signal.SIGTERM):
-            signal.signal(sig, lambda signum, _frame: child.send_signal(signum))
-        return child.wait()
+        return run_forwarding_signals(sys.argv[1:] + [f"_kinova/sdk_path:={library}"])
     finally:
         shutil.rmtree(directory, ignore_errors=True)
 
