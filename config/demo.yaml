@@ -5,8 +5,6 @@ hw_interface:
   pybullet:
     # [rad] start with the gripper pointing down, 0.11 m above the cube at (0.25, -0.45) m
     initial_position: [4.0853, 3.9679, 1.6885, 6.0144, 1.0070, 3.8165]
-regulator:
-  urdf: robot_description        # the arm robot_state_publisher shows (launch/demo.launch loads the variant)
 synthetic_camera:
   routine:
     start: [0.0, -0.10, 0.7]     # [m] palm while holding still (optical frame: 10 cm above the image centre, so

@@ -1,6 +1,7 @@
 <launch>
-  <!-- The `make demo` session, headless: synthetic Kinect -> hand detector -> regulator -> PyBullet Jaco, with
-       robot_state_publisher for tf and session_report, which prints what happened and ends the launch.
+  <!-- The `make demo` session, headless: launch/teleop.launch with the synthetic Kinect and the PyBullet Jaco on
+       simulated time, the session's overrides (config/demo.yaml) and session_report, which prints what happened
+       and ends the launch.
        roslaunch launch/demo.launch [mode:=tracking|joystick] [real_time_factor:=0.5] [gui:=true] [rviz:=true] -->
   <arg name="variant" default="j2n6s300"/>
   <arg name="mode" default="tracking"/>
@@ -10,21 +11,17 @@
   <arg name="duration" default="32.0" doc="[s] simulated length of the session (the routine takes ~30 s)"/>
   <arg name="report" default="$(dirname)/../out/demo_report.json"/>
   <arg name="session_report" default="true" doc="false: no report node (the launch then runs until stopped)"/>
-  <param name="robot_description" textfile="$(find jaco_description)/urdf/$(arg variant).urdf"/>
-  <node name="robot_state_publisher" pkg="robot_state_publisher" type="robot_state_publisher"/>
-  <include file="$(dirname)/hw_interface.launch">
+  <include file="$(dirname)/teleop.launch">
+    <arg name="camera" value="synthetic_camera"/>
+    <arg name="arm" value="pybullet"/>
+    <arg name="variant" value="$(arg variant)"/>
+    <arg name="mode" value="$(arg mode)"/>
+    <arg name="rviz" value="$(arg rviz)"/>
     <arg name="gui" value="$(arg gui)"/>
     <arg name="sim_time" value="true"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
-    <arg name="urdf" value="$(find jaco_description)/urdf/$(arg variant).urdf"/>
-  </include>
-  <include file="$(dirname)/synthetic_camera.launch"/>
-  <include file="$(dirname)/detector.launch"/>
-  <include file="$(dirname)/regulator.launch">
-    <arg name="mode" value="$(arg mode)"/>
   </include>
   <rosparam command="load" file="$(dirname)/../config/demo.yaml"/>
-  <node name="rviz" pkg="rviz" type="rviz" args="-d $(find jaco_description)/rviz/jaco.rviz" if="$(arg rviz)"/>
   <node name="session_report" pkg="jaco_hand_teleop" type="session_report" required="true" output="screen"
         if="$(arg session_report)">
     <param name="duration" value="$(arg duration)"/>

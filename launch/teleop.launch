@@ -1,0 +1,33 @@
+<launch>
+  <!-- Hand teleoperation on real hardware: Kinect v1 -> hand detector -> regulator -> the Jaco over Kinova's SDK,
+       with robot_state_publisher for tf. Either end can be its simulation instead:
+       roslaunch launch/teleop.launch [camera:=kinect|synthetic_camera] [arm:=kinova|pybullet]
+                                      [variant:=j2n6s300|jaco_v1] [mode:=tracking|joystick] [rviz:=true]
+       Before the first run with a real camera, set where it is: camera_xyz / camera_rpy in config/regulator.yaml
+       (the camera's optical frame in the arm's base frame). The arm moves only while an engaged hand is tracked;
+       it stops when the hand is lost, on /hw_interface/hold, and when a node dies (the hw_interface watchdog). -->
+  <arg name="camera" default="kinect" doc="kinect (libfreenect) | synthetic_camera (the synthetic person)"/>
+  <arg name="arm" default="kinova" doc="kinova (the Jaco on USB) | pybullet (simulation)"/>
+  <arg name="variant" default="j2n6s300" doc="j2n6s300 (Jaco2) | jaco_v1"/>
+  <arg name="mode" default="tracking" doc="tracking (tool follows the palm) | joystick"/>
+  <arg name="rviz" default="false" doc="rviz with the arm and the palm/target/tool markers (needs a display)"/>
+  <arg name="gui" default="false" doc="with arm:=pybullet: the PyBullet window (needs a display)"/>
+  <arg name="sim_time" default="false" doc="with arm:=pybullet: the simulation's /clock drives every node"/>
+  <arg name="real_time_factor" default="1.0" doc="with sim_time: simulated seconds per wall second"/>
+  <param name="robot_description" textfile="$(find jaco_description)/urdf/$(arg variant).urdf"/>
+  <node name="robot_state_publisher" pkg="robot_state_publisher" type="robot_state_publisher"/>
+  <include file="$(dirname)/hw_interface.launch">
+    <arg name="type" value="$(arg arm)"/>
+    <arg name="urdf" value="$(find jaco_description)/urdf/$(arg variant).urdf"/>
+    <arg name="gui" value="$(arg gui)"/>
+    <arg name="sim_time" value="$(arg sim_time)"/>
+    <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+  </include>
+  <include file="$(dirname)/$(arg camera).launch"/>
+  <include file="$(dirname)/detector.launch"/>
+  <include file="$(dirname)/regulator.launch">
+    <arg name="mode" value="$(arg mode)"/>
+  </include>
+  <param name="regulator/urdf" value="robot_description"/>
+  <node name="rviz" pkg="rviz" type="rviz" args="-d $(find jaco_description)/rviz/jaco.rviz" if="$(arg rviz)"/>
+</launch>

@@ -1,0 +1,41 @@
+"""The top-level launch files parse and compose the intended nodes (roslaunch's own loader, no master)."""
+import os
+import sys
+
+import pytest
+import roslaunch.config
+from roslaunch.core import RLException
+
+from jaco_description.model_paths import urdf_path
+
+LAUNCH = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "launch")
+
+
+def _load(name, *args, monkeypatch):
+    monkeypatch.setattr(sys, "argv", ["roslaunch", *args])
+    return roslaunch.config.load_config_default([os.path.join(LAUNCH, name)], None, verbose=False)
+
+
+def test_teleop_defaults_to_the_real_kinect_and_jaco_and_one_arm_model(monkeypatch):
+    cfg = _load("teleop.launch", "variant:=jaco_v1", monkeypatch=monkeypatch)
+    assert {n.name for n in cfg.nodes} == {"kinect", "hand_detector", "regulator", "hw_interface",
+                                           "robot_state_publisher"}
+    assert cfg.params["/hw_interface/type"].value == "kinova"
+    assert cfg.params["/regulator/urdf"].value == "robot_description"  # the arm tf shows, the one it drives
+    assert cfg.params["/hw_interface/urdf_path"].value.endswith("jaco_v1.urdf")
+    with open(urdf_path("jaco_v1")) as f:
+        assert cfg.params["/robot_description"].value == f.read()
+
+
+def test_teleop_in_simulation_and_the_demo_on_top_of_it(monkeypatch):
+    sim = _load("teleop.launch", "camera:=synthetic_camera", "arm:=pybullet", monkeypatch=monkeypatch)
+    assert {n.name for n in sim.nodes} >= {"synthetic_camera", "hw_interface"}
+    assert sim.params["/hw_interface/type"].value == "pybullet"
+    demo = _load("demo.launch", monkeypatch=monkeypatch)
+    assert {n.name for n in demo.nodes} == {n.name for n in sim.nodes} | {"session_report"}
+    assert demo.params["/use_sim_time"].value is True
+
+
+def test_an_unknown_camera_names_the_missing_launch_file(monkeypatch):
+    with pytest.raises(RLException, match="webcam.launch"):
+        _load("teleop.launch", "camera:=webcam", monkeypatch=monkeypatch)
