@@ -48,9 +48,9 @@ def classify_openness(parts: HandParts, pose: PalmPose, intrinsics: CameraIntrin
     reach without fingers, less than ``cfg.open_finger_area`` palm radii^2 of thin parts (an open hand shows
     ~4), is a fist seen from a palm centre placed on its forearm.
 
-    A shorter reach on a hand that meets the image border may be an open hand whose fingers are out of view:
-    then the palm decides, open when its plane fit residual is below ``cfg.open_plane_rms`` [m] (a flat palm;
-    the front of a fist is the curled fingers)."""
+    On a hand that meets the image border, neither a short reach nor missing fingers tell (they may be out of
+    view): then the palm decides, open when its plane fit residual is below ``cfg.open_plane_rms`` [m] (a flat
+    palm; the front of a fist is the curled fingers)."""
     hand = parts.mask & ~parts.forearm
     points = hand_points(parts, hand, intrinsics, MAX_POINTS)
     offsets = points - pose.surface_point
@@ -62,14 +62,14 @@ def classify_openness(parts: HandParts, pose: PalmPose, intrinsics: CameraIntrin
     reach = float(np.partition(distances, k)[k]) if distances.size else 0.0
     margin = (reach - cfg.open_reach) / cfg.open_reach_scale
     finger_area = float(np.count_nonzero(parts.fingers)) * (parts.step / parts.palm_radius) ** 2
-    if margin > 0:
-        fingers = (finger_area - cfg.open_finger_area) / FINGER_AREA_SCALE
-        return OpennessEstimate(is_open=bool(fingers > 0), reach=reach, finger_area=finger_area,
-                                confidence=_logistic_confidence(margin if fingers > 0 else fingers))
+    fingers = (finger_area - cfg.open_finger_area) / FINGER_AREA_SCALE
+    if margin > 0 and fingers > 0:
+        return OpennessEstimate(is_open=True, confidence=_logistic_confidence(margin), reach=reach,
+                                finger_area=finger_area)
     if meets_image_border(parts, hand & (parts.radial <= cfg.hand_reach_ratio), intrinsics.width,
                           intrinsics.height):
         flatness = (cfg.open_plane_rms - pose.plane_rms) / cfg.open_plane_rms_scale
         return OpennessEstimate(is_open=bool(flatness > 0), confidence=_logistic_confidence(flatness), reach=reach,
                                 finger_area=finger_area, cut=True)
-    return OpennessEstimate(is_open=False, confidence=_logistic_confidence(margin), reach=reach,
-                            finger_area=finger_area)
+    return OpennessEstimate(is_open=False, reach=reach, finger_area=finger_area,
+                            confidence=_logistic_confidence(fingers if margin > 0 else margin))
