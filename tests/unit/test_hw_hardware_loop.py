@@ -138,3 +138,19 @@ def test_shutdown_writes_a_stop_and_closes():
     _run(loop, 0.0, 0.1, velocity=[0.2, 0.1, 0.0])
     loop.shutdown(0.2)
     assert backend.writes[-1][1].tolist() == [0, 0, 0] and backend.closed
+
+
+def test_a_trajectory_stamped_for_later_waits_still_and_a_past_stamp_starts_now():
+    loop, backend = _loop()
+    loop.command_trajectory(list(ARM), [(1.0, [0.5, 0.0, 0.0])], 0.0, start_time=2.0)
+    _run(loop, 0.0, 1.9)
+    assert backend.state.arm_position.tolist() == pytest.approx([0.0, 0.0, 0.0], abs=1e-9)  # held still
+    assert all(not w[1].any() for w in backend.writes)
+    _run(loop, 1.9, 0.6)  # to 2.5 s: half way through the plan that started at 2.0 s
+    assert backend.state.arm_position[0] == pytest.approx(0.25, abs=0.01)
+    _run(loop, 2.5, 0.7)
+    assert backend.state.arm_position.tolist() == pytest.approx([0.5, 0.0, 0.0], abs=1e-6)
+
+    loop.command_trajectory(list(ARM), [(1.0, [0.0, 0.0, 0.0])], 3.2, start_time=1.0)  # stamped in the past
+    _run(loop, 3.2, 0.5)
+    assert backend.state.arm_position[0] == pytest.approx(0.25, abs=0.01)  # from now on, no jump ahead

@@ -55,6 +55,7 @@ class HardwareLoop:
         self._gripper = limits.closure(backend.state.finger_position)
         self._next_reconnect = -math.inf
         self._plan_started = False
+        self._plan_start_at: Optional[float] = None
 
     # ---- commands (from the node's callbacks) ----
     def _refuse(self, message: str):
@@ -82,8 +83,10 @@ class HardwareLoop:
         self.watchdog.feed(time)
 
     def command_trajectory(self, joint_names: Sequence[str], points: Sequence[Tuple[float, Sequence[float]]],
-                           time: float) -> None:
-        """Follow (time_from_start [s], positions [rad]) points from the current position, starting at ``time``.
+                           time: float, start_time: Optional[float] = None) -> None:
+        """Follow (time_from_start [s], positions [rad]) points from the current position, from the first cycle
+        after ``time`` [s], or from ``start_time`` [s] when that is later (the arm holds still until then; an
+        earlier one is treated as now: the arm never jumps into a trajectory already under way).
         ``joint_names`` must name every arm joint once (any order). Raises CommandError."""
         self._require_running("trajectory")
         arm = self.limits.arm.names
@@ -98,7 +101,7 @@ class HardwareLoop:
             self._refuse(f"trajectory points need {len(arm)} positions each")
         except CommandError as exc:
             self._refuse(str(exc))
-        self.plan, self._plan_started = plan, False
+        self.plan, self._plan_started, self._plan_start_at = plan, False, start_time
 
     def command_gripper(self, closure: float) -> None:
         """Gripper closure [0 open .. 1 closed] (clamped). Raises CommandError."""
@@ -112,7 +115,7 @@ class HardwareLoop:
         self._require_running("home")
         self.plan = homing_plan(time, self.backend.state.arm_position, self.home_position,
                                 self.limits.arm.velocity, self.limits.arm.continuous, self.homing_speed_fraction)
-        self._plan_started = False
+        self._plan_started, self._plan_start_at = False, None
         return self.plan.end_time - time
 
     def hold(self) -> None:
@@ -139,8 +142,9 @@ class HardwareLoop:
         if self.mode is not LoopMode.RUNNING:
             return JointCommand.stop(q, self._gripper)
         if self.plan is not None:
-            if not self._plan_started:  # the plan's clock starts at the first cycle that follows it
-                self.plan.start_time, self._plan_started = time, True
+            if not self._plan_started:  # the plan's clock starts at the first cycle that follows it, or later
+                # when stamped for later (until then it holds its start position)
+                self.plan.start_time, self._plan_started = max(time, self._plan_start_at or time), True
             if self.plan.done(time):
                 self.plan = None
                 self.watchdog.reset()  # a velocity command older than the trajectory must not resume
