@@ -47,6 +47,16 @@ class HandParts:
         return self.origin[1] + self.step * cols, self.origin[0] + self.step * rows
 
 
+def image_border_sides(origin: Tuple[int, int], step: int, select: np.ndarray, width: int,
+                       height: int) -> Tuple[bool, bool, bool, bool]:
+    """(top, left, bottom, right): whether ``select`` (bool, a crop whose corner is the image pixel ``origin``
+    (row, col), sampled every ``step`` image px) has a pixel on that border of the ``width`` x ``height`` image."""
+    last_row, last_col = origin[0] + step * (select.shape[0] - 1), origin[1] + step * (select.shape[1] - 1)
+    return (bool(origin[0] == 0 and select[0].any()), bool(origin[1] == 0 and select[:, 0].any()),
+            bool(last_row + step >= height and select[-1].any()),
+            bool(last_col + step >= width and select[:, -1].any()))
+
+
 def _candidate_mask(image: DepthImage, candidate: HandCandidate, crop: Tuple[int, int, int, int], step: int,
                     depth: np.ndarray, cfg: DetectorConfig) -> np.ndarray:
     """Crop pixels of the candidate (sampled every ``step`` image px from the corner of the image ``crop``):
@@ -100,8 +110,9 @@ def _palm_towards_forearm(direction: Optional[np.ndarray], thin: np.ndarray, dep
                           cfg: DetectorConfig) -> Tuple[float, float]:
     """The palm centre [crop px] of a flat hand with the fingers together: palm and fingers are then one slab
     as wide as the palm, so the widest place found may be on the fingers. Walking from ``centre`` along the
-    forearm's ``direction`` (unit, rows/cols; None: no walk), the slab stays at least SLAB_WIDTH times as wide as the widest up to its palm end, while from a
-    real palm centre the width drops at the wrist within about a palm radius. The walk's last wide place, less
+    forearm's ``direction`` (unit, rows/cols; None: no walk), the slab stays at least SLAB_WIDTH times as wide
+    as the widest (``best``) up to its palm end, while from a real palm centre the width drops at the wrist
+    within about a palm radius. The walk's last wide place, less
     SLAB_BACK radii, is the palm centre when it is more than SLAB_MIN_SHIFT radii away; else ``centre`` stays.
     Only with fingertips (``thin`` parts) beyond ``centre`` (a fist's forearm may be as wide as the fist), and
     the walk stops at a depth jump in ``depth`` [m] (onto the body behind the hand)."""
@@ -109,7 +120,8 @@ def _palm_towards_forearm(direction: Optional[np.ndarray], thin: np.ndarray, dep
         return centre
     grid_r, grid_c = np.ogrid[:thin.shape[0], :thin.shape[1]]
     rows, cols = grid_r - centre[0], grid_c - centre[1]
-    tips = thin & (rows * direction[0] + cols * direction[1] < 0) & (rows ** 2 + cols ** 2 <= (SLAB_REACH * radius) ** 2)
+    tips = thin & (rows * direction[0] + cols * direction[1] < 0) \
+        & (rows ** 2 + cols ** 2 <= (SLAB_REACH * radius) ** 2)
     if np.count_nonzero(tips) < SLAB_MIN_TIPS * radius * radius:
         return centre  # no fingertips beyond: a fist, whose forearm may be as wide
     across = np.array([-direction[1], direction[0]])
@@ -131,8 +143,7 @@ def _palm_towards_forearm(direction: Optional[np.ndarray], thin: np.ndarray, dep
     walked = int(np.argmax(stop)) if stop.any() else steps.size
     if walked == 0 or steps[walked - 1] < SLAB_MIN_SHIFT * radius:
         return centre
-    last = (steps[walked - 1],)
-    t = last[0] - SLAB_BACK * radius  # the walk ends at the wrist side of the palm: its centre is a bit back
+    t = steps[walked - 1] - SLAB_BACK * radius  # the walk ends at the wrist side of the palm: its centre is back
     return centre[0] + t * direction[0], centre[1] + t * direction[1]
 
 
@@ -155,9 +166,7 @@ def extract_hand_parts(image: DepthImage, candidate: HandCandidate, focal: float
         return None
     radius /= step
     mask = fill_gaps(mask, MAX_HOLE * (radius / candidate.palm_radius) ** 2)
-    last_row, last_col = crop[0] + step * (mask.shape[0] - 1), crop[1] + step * (mask.shape[1] - 1)
-    open_sides = (crop[0] == 0 and mask[0].any(), crop[1] == 0 and mask[:, 0].any(),
-                  last_row + step >= height and mask[-1].any(), last_col + step >= width and mask[:, -1].any())
+    open_sides = image_border_sides((crop[0], crop[1]), step, mask, width, height)
     distance = outline_distance(mask, open_sides, BORDER_PAD // step)
     grid_r, grid_c = np.ogrid[:mask.shape[0], :mask.shape[1]]
     centre, reach = ((row - crop[0]) / step, (col - crop[1]) / step), CENTRE_SEARCH * radius + s / step

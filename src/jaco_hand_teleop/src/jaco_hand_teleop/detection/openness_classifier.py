@@ -6,7 +6,7 @@ import numpy as np
 
 from jaco_hand_teleop.camera.intrinsics import CameraIntrinsics
 from jaco_hand_teleop.detection.detector_config import DetectorConfig
-from jaco_hand_teleop.detection.hand_parts import HandParts
+from jaco_hand_teleop.detection.hand_parts import HandParts, image_border_sides
 from jaco_hand_teleop.detection.palm_pose import PalmPose, hand_points
 
 MAX_POINTS = 500        # the reach is measured on about this many sub-sampled hand points
@@ -24,15 +24,6 @@ class OpennessEstimate:
     reach: float       # [m] farthest hand point (not forearm) from the palm surface point, towards the fingers
     finger_area: float = 0.0  # [palm radii^2] area of the parts thinner than a palm (fingers) near the hand
     cut: bool = False  # the hand meets the image border: the reach may miss fingers out of view
-
-
-def meets_image_border(parts: HandParts, select: np.ndarray, width: int, height: int) -> bool:
-    """True when a ``select`` pixel of ``parts`` lies on the border of the ``width`` x ``height`` [px] image."""
-    last_row = parts.origin[0] + parts.step * (select.shape[0] - 1)
-    last_col = parts.origin[1] + parts.step * (select.shape[1] - 1)
-    return bool((parts.origin[0] == 0 and select[0].any()) or (parts.origin[1] == 0 and select[:, 0].any())
-                or (last_row + parts.step >= height and select[-1].any())
-                or (last_col + parts.step >= width and select[:, -1].any()))
 
 
 def _logistic_confidence(margin: float) -> float:
@@ -66,8 +57,8 @@ def classify_openness(parts: HandParts, pose: PalmPose, intrinsics: CameraIntrin
     if margin > 0 and fingers > 0:
         return OpennessEstimate(is_open=True, confidence=_logistic_confidence(margin), reach=reach,
                                 finger_area=finger_area)
-    if meets_image_border(parts, hand & (parts.radial <= cfg.hand_reach_ratio), intrinsics.width,
-                          intrinsics.height):
+    if any(image_border_sides(parts.origin, parts.step, hand & (parts.radial <= cfg.hand_reach_ratio),
+                              intrinsics.width, intrinsics.height)):
         flatness = (cfg.open_plane_rms - pose.plane_rms) / cfg.open_plane_rms_scale
         return OpennessEstimate(is_open=bool(flatness > 0), confidence=_logistic_confidence(flatness), reach=reach,
                                 finger_area=finger_area, cut=True)
