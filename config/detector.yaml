@@ -30,8 +30,8 @@ hand_detector:
   open_reach: 0.0867        # [m] reach beyond the palm centre above which the hand is open
   open_reach_scale: 0.01    # [m] reach margin that gives 73 % confidence
   open_finger_area: 0.94     # [palm radii^2] thin (finger) area an open hand shows at least (~4 typical)
-  open_plane_rms: 0.0022       # [m] a hand cut by the image border with a shorter reach is open below this palm
-                            #     plane residual (bench/calibrate_detector.py)
+  open_plane_rms: 0.0022    # [m] a hand cut by the image border and not clearly open (short reach or no
+                            #     fingers) is open below this palm plane residual (bench/calibrate_detector.py)
   open_plane_rms_scale: 0.001  # [m] residual margin that gives 73 % confidence
   # Calibrated with bench/calibrate_detector.py (seeds 7 and 8, not the benchmark's seed): the palm centre lies
   # behind the mean visible point of the palm disc, along the viewing ray (half the palm's thickness; for a fist

@@ -53,8 +53,8 @@ class DetectorConfig:
     open_finger_area: float = param(0.94, unit="palm radii^2", low=0.0, high=10.0,
                                     doc="a hand reaching beyond open_reach is open only with this much finger area")
     open_plane_rms: float = param(0.0022, unit="m", low=0.0, high=0.05,
-                                  doc="a hand cut by the image border with a shorter reach is open when its palm "
-                                      "plane fit residual is below this (0: always a fist)")
+                                  doc="a hand cut by the image border and not clearly open (short reach or no "
+                                      "fingers) is open when its palm plane fit residual is below this")
     open_plane_rms_scale: float = param(0.001, unit="m", low=0.0001, high=0.05,
                                         doc="residual distance from open_plane_rms that gives 73 % confidence")
     palm_offset_open: float = param(0.0161, unit="m", low=-0.1, high=0.1,

@@ -58,6 +58,7 @@ class HandDetector:
 
     def __init__(self, intrinsics: CameraIntrinsics, cfg: DetectorConfig):
         self.intrinsics, self.cfg = intrinsics, cfg
+        self.focal = float(np.sqrt(intrinsics.fx * intrinsics.fy))  # [px] focal length (mean of fx and fy)
         self.tracker = HandTracker(cfg)
 
     def detect(self, depth: np.ndarray, stamp: float) -> Detection:
@@ -84,14 +85,14 @@ class HandDetector:
             considered += examined
         if found is None:
             return Detection(HandObservation.absent(stamp), "no hand", candidates=considered)
-        parts, openness, pose = found
+        parts, openness, pose, palm_radius = found
         position = palm_centre(pose, openness.is_open, cfg)
         self.tracker.update(stamp, position)
         observation = HandObservation(
             stamp=stamp, present=True, position=position, orientation=pose.orientation,
             orientation_confidence=pose.confidence, is_open=openness.is_open,
             open_confidence=openness.confidence, u=pose.pixel[0], v=pose.pixel[1],
-            confidence=_hand_confidence(parts.palm_radius * parts.surface_depth / np.sqrt(cam.fx * cam.fy), cfg))
+            confidence=_hand_confidence(palm_radius, cfg))
         return Detection(observation, "hand", tracked=tracked, candidates=considered, parts=parts, pose=pose,
                          openness=openness)
 
@@ -120,19 +121,19 @@ class HandDetector:
                 yield candidate
 
     def _first_hand(self, image, candidates: Iterable[HandCandidate]):
-        """((parts, openness, pose) of the first of the first MAX_REFINED ``candidates`` that holds up at full
-        resolution or None, number of candidates examined)."""
+        """((parts, openness, pose, palm radius [m]) of the first of the first MAX_REFINED ``candidates`` that
+        holds up at full resolution or None, number of candidates examined)."""
         cam, cfg = self.intrinsics, self.cfg
         examined = 0
         for candidate in itertools.islice(candidates, MAX_REFINED):
             examined += 1
-            parts = extract_hand_parts(image, candidate, np.sqrt(cam.fx * cam.fy), cfg)
+            parts = extract_hand_parts(image, candidate, self.focal, cfg)
             if parts is None:
                 continue
-            radius = parts.palm_radius * parts.surface_depth / np.sqrt(cam.fx * cam.fy)
+            radius = parts.palm_radius * parts.surface_depth / self.focal
             if not cfg.min_palm_radius <= radius <= cfg.max_palm_radius:
                 continue
             pose = estimate_palm_pose(parts, cam, cfg)
             openness = classify_openness(parts, pose, cam, cfg)
-            return (parts, openness, pose if openness.is_open else fist_pose(pose)), examined
+            return (parts, openness, pose if openness.is_open else fist_pose(pose), radius), examined
         return None, examined
