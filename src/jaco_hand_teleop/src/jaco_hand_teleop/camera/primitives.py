@@ -69,12 +69,15 @@ class EllipticFrustum:
         axis = axis / np.linalg.norm(axis)
         return np.column_stack([self.width_axis, np.cross(axis, self.width_axis), axis])
 
+    def ends(self):
+        """((centre [m], (half-width, half-thickness) [m])) of the p0 and p1 end ellipses."""
+        return ((np.asarray(self.p0, float), tuple(self.semi_axes)),
+                (np.asarray(self.p1, float), tuple(np.multiply(self.semi_axes, self.taper))))
+
     def end_caps(self):
         """The two half-ellipsoid caps as whole Ellipsoids (their inner halves lie inside the frustum)."""
         rot = self.frame()
-        return tuple(Ellipsoid(np.asarray(end, float), rot, np.array([a, b, b]), self.part)
-                     for end, (a, b) in ((self.p0, self.semi_axes),
-                                         (self.p1, np.multiply(self.semi_axes, self.taper))))
+        return tuple(Ellipsoid(end, rot, np.array([a, b, b]), self.part) for end, (a, b) in self.ends())
 
 
 @dataclass(frozen=True)
@@ -96,8 +99,7 @@ def bounding_box(prim) -> Tuple[np.ndarray, np.ndarray]:
         return prim.centre - half, prim.centre + half
     if isinstance(prim, EllipticFrustum):   # the side only: each end ellipse's exact extent
         rot = prim.frame()
-        ends = [(np.asarray(end, float), np.hypot(a * rot[:, 0], b * rot[:, 1]))
-                for end, (a, b) in ((prim.p0, prim.semi_axes), (prim.p1, np.multiply(prim.semi_axes, prim.taper)))]
+        ends = [(end, np.hypot(a * rot[:, 0], b * rot[:, 1])) for end, (a, b) in prim.ends()]
         return np.minimum(*(c - h for c, h in ends)), np.maximum(*(c + h for c, h in ends))
     centre, half = np.asarray(prim.centre, float), np.asarray(prim.half_size, float)
     return centre - half, centre + half
