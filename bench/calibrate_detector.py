@@ -37,10 +37,10 @@ GOOD_PALM = 0.02     # [m] palm hypotheses laterally nearer than this to the tru
 RIDGE = 0.01         # L2 penalty of the palm choice fit (weights in the units of choice_weights)
 
 
-def palm_choice_group(depth_mm: np.ndarray, truth, cfg: DetectorConfig):
+def palm_choice_group(depth_mm: np.ndarray, truth, detector: HandDetector):
     """(cues N x 3, good N bools) of the nearest candidate with a palm hypothesis whose full-resolution palm
     centre (the detector's refinement started there) lies within GOOD_PALM of the true palm, laterally; or None."""
-    cam = KINECT_V1_DEPTH
+    cam, cfg = detector.intrinsics, detector.cfg
     image = prepare_depth(depth_mm, cam.width, cam.height, cfg.coarse_step, cfg.min_range, cfg.max_range)
     u, v = cam.project(truth.position)
     for candidate in itertools.islice(find_candidates(image, cam.fx, cam.fy, cfg), MAX_REFINED):
@@ -48,7 +48,7 @@ def palm_choice_group(depth_mm: np.ndarray, truth, cfg: DetectorConfig):
         lateral = np.full(h.rows.size, np.inf)
         for i, (row, col, radius) in enumerate(zip(h.rows, h.cols, h.radii)):
             start = replace(candidate, centre=(int(row), int(col)), radius_px=float(radius))
-            parts = extract_hand_parts(image, start, np.sqrt(cam.fx * cam.fy), cfg)
+            parts = extract_hand_parts(image, start, detector.focal, cfg)
             if parts is not None:
                 pu, pv = parts.image_pixels(parts.centre[0], parts.centre[1])
                 lateral[i] = np.hypot(pu - u, pv - v) * truth.position[2] / cam.fx
@@ -86,7 +86,7 @@ def measure(seeds, frames: int, cfg: DetectorConfig):
         for _ in range(frames):
             frame = render_scene(random_scene(rng), KINECT_V1_DEPTH, rng, with_rgb=False)
             if frame.truth.present:
-                group = palm_choice_group(frame.depth_mm, frame.truth, cfg)
+                group = palm_choice_group(frame.depth_mm, frame.truth, detector)
                 if group is not None:
                     groups.append(group)
             detector.reset()
@@ -139,12 +139,12 @@ def main():
     accuracy = np.mean((rows[reaching, 6] > fingers) == is_open[reaching])
     print(f"  open_finger_area: {fingers:.2f}   # {100 * accuracy:.1f} % of the {np.count_nonzero(reaching)} hands"
           f" reaching farther")
-    cut = (rows[:, 4] > 0.5) & (rows[:, 2] <= threshold)
+    cut = rows[:, 4] > 0.5  # decided by the palm's flatness: at the border and not clearly open
     if cut.any():
         flat = best_threshold(-rows[cut, 5], is_open[cut])
         accuracy = np.mean((rows[cut, 5] < -flat) == is_open[cut])
-        print(f"  open_plane_rms: {-flat:.4f}   # {100 * accuracy:.1f} % of the {np.count_nonzero(cut)} hands cut by the"
-              f" border with a shorter reach")
+        print(f"  open_plane_rms: {-flat:.4f}   # {100 * accuracy:.1f} % of the {np.count_nonzero(cut)} hands at the"
+              f" border that are not clearly open")
     weights = fit_palm_choice(groups)
     print(f"palm choice on {len(groups)} silhouettes with a good hypothesis: {100 * choice_accuracy(groups, choice_weights(cfg)):.1f} %"
           f" right with the configured weights, {100 * choice_accuracy(groups, weights):.1f} % with these:")
