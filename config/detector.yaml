@@ -24,6 +24,8 @@ hand_detector:
   palm_choice_prior: 2.71   # [score] for the arm prior's pick
   palm_choice_depth: 9.71   # [score/m] lost per metre behind the object's nearest point
   palm_choice_height: 14.53 # [score/m] lost per metre below the object's top
+  palm_model: builtin      # learned palm choice (bench/train_detector_models.py): builtin, none (the scored
+                           # choice above alone) or the path of a .npz model
   finger_width_ratio: 0.5   # [palm radii] thinner parts are fingers
   forearm_distance_ratio: 1.7  # [palm radii] thick parts farther than this are forearm
   hand_reach_ratio: 3.6     # [palm radii] the hand is looked at within this distance of the palm centre
@@ -33,6 +35,8 @@ hand_detector:
   open_plane_rms: 0.0022    # [m] a hand cut by the image border and not clearly open (short reach or no
                             #     fingers) is open below this palm plane residual (bench/calibrate_detector.py)
   open_plane_rms_scale: 0.001  # [m] residual margin that gives 73 % confidence
+  openness_model: builtin  # learned open/closed decision over the rule's features and the depth around the palm
+                           # (bench/train_detector_models.py): builtin, none (the rule above alone) or a .npz path
   # Calibrated with bench/calibrate_detector.py (seeds 7 and 8, not the benchmark's seed): the palm centre lies
   # behind the mean visible point of the palm disc, along the viewing ray (half the palm's thickness; for a fist
   # also the curled fingers in front of it). The baseline detector adds palm_offset_open to its depth.

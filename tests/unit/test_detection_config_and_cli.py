@@ -62,3 +62,14 @@ def test_detect_hand_unreadable_input_is_one_line_and_exit_2(tmp_path):
     result = subprocess.run([sys.executable, TOOL, str(bad)], capture_output=True, text=True)
     assert result.returncode == 2
     assert len(result.stderr.strip().splitlines()) == 1 and "bad.png" in result.stderr
+
+
+def test_detect_hand_with_a_missing_model_file_is_one_line_naming_the_parameter_and_exit_2(tmp_path):
+    config = tmp_path / "detector.yaml"
+    config.write_text(f"hand_detector:\n  openness_model: {tmp_path / 'gone.npz'}\n")
+    image = str(tmp_path / "empty.png")
+    cv2.imwrite(image, np.zeros((480, 640), np.uint16))
+    result = subprocess.run([sys.executable, TOOL, image, "--config", str(config)], capture_output=True, text=True)
+    assert result.returncode == 2 and result.stdout == ""
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and "openness_model" in lines[0] and "gone.npz" in lines[0] and "builtin, none" in lines[0]

@@ -40,6 +40,8 @@ class DetectorConfig:
                                      doc="score lost per metre a width maximum lies behind the object's nearest point")
     palm_choice_height: float = param(14.53, unit="1/m", low=0.0, high=1000.0,
                                       doc="score lost per metre a width maximum lies below the object's top")
+    palm_model: str = param("builtin", doc="learned palm choice among the width maxima: builtin (the shipped "
+                                           "model), none (the scored choice alone) or the path of a .npz model")
     finger_width_ratio: float = param(0.5, low=0.05, high=0.95,
                                       doc="parts thinner than this fraction of the palm radius are fingers")
     forearm_distance_ratio: float = param(1.7, low=1.0, high=5.0,
@@ -57,6 +59,8 @@ class DetectorConfig:
                                       "fingers) is open when its palm plane fit residual is below this")
     open_plane_rms_scale: float = param(0.001, unit="m", low=0.0001, high=0.05,
                                         doc="residual distance from open_plane_rms that gives 73 % confidence")
+    openness_model: str = param("builtin", doc="learned open/closed decision: builtin (the shipped model), none "
+                                               "(the rule alone) or the path of a .npz model")
     palm_offset_open: float = param(0.0161, unit="m", low=-0.1, high=0.1,
                                     doc="palm centre behind the palm disc's visible surface along the viewing ray, open")
     palm_offset_closed: float = param(0.0520, unit="m", low=-0.1, high=0.1,

@@ -10,6 +10,7 @@ from jaco_hand_teleop.camera.intrinsics import CameraIntrinsics
 from jaco_hand_teleop.detection.candidate_segmentation import HandCandidate, find_candidates
 from jaco_hand_teleop.detection.depth_image import InvalidDepthImage, prepare_depth
 from jaco_hand_teleop.detection.detector_config import DetectorConfig
+from jaco_hand_teleop.detection.detector_models import DetectorModels, load_detector_models
 from jaco_hand_teleop.detection.hand_parts import HandParts, extract_hand_parts
 from jaco_hand_teleop.detection.hand_tracker import HandTracker, TrackPrediction
 from jaco_hand_teleop.detection.openness_classifier import OpennessEstimate, classify_openness
@@ -29,7 +30,7 @@ class Detection:
     status: str                        # one of STATUSES
     message: str = ""                  # why the frame was unusable ("invalid image", "no depth")
     tracked: bool = False              # found in the tracking window (no full search)
-    candidates: int = 0                # candidates examined
+    candidates: int = 0                # palm placements refined (candidates, or hypotheses of them)
     parts: Optional[HandParts] = None
     pose: Optional[PalmPose] = None
     openness: Optional[OpennessEstimate] = None
@@ -54,10 +55,12 @@ def palm_centre(pose: PalmPose, is_open: bool, cfg: DetectorConfig) -> np.ndarra
 
 
 class HandDetector:
-    """Detects the palm in depth images of the camera ``intrinsics``."""
+    """Detects the palm in depth images of the camera ``intrinsics``, with the learned ``models`` (default: those
+    ``cfg`` names; loading them raises ModelFileError naming the parameter)."""
 
-    def __init__(self, intrinsics: CameraIntrinsics, cfg: DetectorConfig):
+    def __init__(self, intrinsics: CameraIntrinsics, cfg: DetectorConfig, models: Optional[DetectorModels] = None):
         self.intrinsics, self.cfg = intrinsics, cfg
+        self.models = load_detector_models(cfg) if models is None else models
         self.focal = float(np.sqrt(intrinsics.fx * intrinsics.fy))  # [px] focal length (mean of fx and fy)
         self.tracker = HandTracker(cfg)
 
@@ -121,11 +124,17 @@ class HandDetector:
                 yield candidate
 
     def _first_hand(self, image, candidates: Iterable[HandCandidate]):
-        """((parts, openness, pose, palm radius [m]) of the first of the first MAX_REFINED ``candidates`` that
-        holds up at full resolution or None, number of candidates examined)."""
-        cam, cfg = self.intrinsics, self.cfg
+        """((parts, openness, pose, palm radius [m]) of the first hand that holds up at full resolution or None,
+        number of palm placements refined). Of the first MAX_REFINED ``candidates``, the learned palm chooser's
+        most likely palms are refined first, then each candidate's scored palm."""
+        cam, cfg, models = self.intrinsics, self.cfg, self.models
+        candidates = iter(candidates)
+        tries, taken = [], []
+        if models.palm_chooser is not None:
+            tries, taken = models.palm_chooser.choose(image, candidates, MAX_REFINED, self.focal, cfg)
+        rest = itertools.islice(candidates, MAX_REFINED - len(taken))
         examined = 0
-        for candidate in itertools.islice(candidates, MAX_REFINED):
+        for candidate in itertools.chain(tries, taken, rest):
             examined += 1
             parts = extract_hand_parts(image, candidate, self.focal, cfg)
             if parts is None:
@@ -135,5 +144,7 @@ class HandDetector:
                 continue
             pose = estimate_palm_pose(parts, cam, cfg)
             openness = classify_openness(parts, pose, cam, cfg)
+            if models.openness is not None:
+                openness = models.openness.classify(image, openness, pose, radius, self.focal)
             return (parts, openness, pose if openness.is_open else fist_pose(pose), radius), examined
         return None, examined
