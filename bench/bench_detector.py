@@ -1,18 +1,20 @@
-"""Hand detector benchmark: ours vs the plain baseline (nearest blob + distance transform + convexity defects)
-on one fixed synthetic set, in the same run, on one core.
+"""Hand detector benchmark: ours vs ours without its learned models (the rules alone) and the plain baseline
+(nearest blob + distance transform + convexity defects), on one fixed synthetic set, in the same run, on one core.
 
     python3 bench/bench_detector.py [--frames 1000] [--seed 2026]
 
 The set comes from the synthetic camera's random_scene (distance 0.5-1.2 m, palm tilt up to +/-40 deg about each
 axis, open and closed, forearm down/back or up to 45 deg towards the camera, torso 0.05-0.6 m behind the palm,
 10 % of palms within 25 px of the border, 10 % hand-absent scenes). The detector's calibration used seeds 7 and
-8 (bench/calibrate_detector.py); the default seed here is a different one. Each frame is detected on its own
+8 (bench/calibrate_detector.py) and its learned models seeds 7, 8 and 100-134 (bench/train_detector_models.py);
+the default seed here is none of them. Each frame is detected on its own
 (tracking off); a second part times a smoothly moving hand with tracking against the same frames with full
 searches. ms/frame is the CPU time of the detecting thread (time.thread_time: the cost on one core, which other
 processes sharing the core do not inflate); the wall-clock median is printed beside it."""
 import argparse
 import os
 import time
+from dataclasses import replace
 
 import cv2
 import numpy as np
@@ -97,23 +99,27 @@ def main():
     cfg = load_config(DetectorConfig, load_yaml_section(CONFIG, "hand_detector"), section="hand_detector")
     print(f"rendering {args.frames} frames (seed {args.seed}) ...", flush=True)
     frames = _frames(args.frames, args.seed)
-    ours = HandDetector(KINECT_V1_DEPTH, cfg)
 
-    def ours_detect(depth, stamp):
-        ours.reset()
-        return ours.detect(depth, stamp).observation
+    def single_frames(detector: HandDetector):
+        def detect(depth, stamp):
+            detector.reset()
+            return detector.detect(depth, stamp).observation
+        return detect
 
-    baseline = BaselineDetector(KINECT_V1_DEPTH, cfg)
-    ours_result, (with_hand, without) = _score(frames, ours_detect)
-    base_result, _ = _score(frames, baseline.detect)
+    ours_result, (with_hand, without) = _score(frames, single_frames(HandDetector(KINECT_V1_DEPTH, cfg)))
+    rules_cfg = replace(cfg, palm_model="none", openness_model="none")
+    rules_result, _ = _score(frames, single_frames(HandDetector(KINECT_V1_DEPTH, rules_cfg)))
+    base_result, _ = _score(frames, BaselineDetector(KINECT_V1_DEPTH, cfg).detect)
     print(f"\n{with_hand} frames with a hand in view, {without} without (one core)\n")
-    print(f"| {'metric':32s} | {'ours':>9s} | {'baseline':>9s} | goal |")
-    print(f"|{'-' * 34}|{'-' * 11}|{'-' * 11}|------|")
+    print(f"| {'metric':32s} | {'ours':>9s} | {'rules':>9s} | {'baseline':>9s} | goal |")
+    print(f"|{'-' * 34}|{'-' * 11}|{'-' * 11}|{'-' * 11}|------|")
     goals = {"palm error median [mm]": "<= 10", "palm error p90 [mm]": "<= 25", "open/closed accuracy [%]": ">= 98",
              "recall [%]": ">= 99", "false positives [%]": "<= 1", "ms/frame median": "<= 5"}
     for key in ours_result:
-        print(f"| {key:32s} | {ours_result[key]:9.2f} | {base_result[key]:9.2f} | {goals.get(key, '')} |")
-    print("(baseline has no orientation: n/a)")
+        print(f"| {key:32s} | {ours_result[key]:9.2f} | {rules_result[key]:9.2f} | {base_result[key]:9.2f} | "
+              f"{goals.get(key, '')} |")
+    print("(rules: ours without the learned models, palm_model and openness_model none; baseline has no "
+          "orientation: n/a)")
     moving = _moving_hand_timing(HandDetector(KINECT_V1_DEPTH, cfg))
     for name, (ms, tracked) in moving.items():
         print(f"moving hand, {name}: {ms:.2f} ms/frame median ({tracked} of 150 frames found by tracking)")

@@ -12,7 +12,6 @@ conditional logit makes those good hypotheses win. The benchmark
 (bench_detector.py) uses seed 2026, which this tool refuses."""
 import argparse
 import itertools
-from dataclasses import replace
 import os
 
 import cv2
@@ -29,6 +28,7 @@ from jaco_hand_teleop.detection.detector_config import DetectorConfig
 from jaco_hand_teleop.detection.hand_parts import extract_hand_parts
 from jaco_hand_teleop.detection.hand_detector import MAX_REFINED, HandDetector
 from jaco_hand_teleop.detection.palm_choice import choice_weights
+from jaco_hand_teleop.detection.palm_chooser import recentred
 
 CONFIG = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "config", "detector.yaml")
 BENCH_SEED = 2026
@@ -46,9 +46,8 @@ def palm_choice_group(depth_mm: np.ndarray, truth, detector: HandDetector):
     for candidate in itertools.islice(find_candidates(image, cam.fx, cam.fy, cfg), MAX_REFINED):
         h = candidate.hypotheses
         lateral = np.full(h.rows.size, np.inf)
-        for i, (row, col, radius) in enumerate(zip(h.rows, h.cols, h.radii)):
-            start = replace(candidate, centre=(int(row), int(col)), radius_px=float(radius))
-            parts = extract_hand_parts(image, start, detector.focal, cfg)
+        for i in range(h.rows.size):
+            parts = extract_hand_parts(image, recentred(candidate, i), detector.focal, cfg)
             if parts is not None:
                 pu, pv = parts.image_pixels(parts.centre[0], parts.centre[1])
                 lateral[i] = np.hypot(pu - u, pv - v) * truth.position[2] / cam.fx
