@@ -73,3 +73,19 @@ def test_depth_messages_with_a_wrong_encoding_or_size_are_refused_with_the_choic
     short.data = short.data[:-2]
     with pytest.raises(InvalidDepthImage, match="bytes"):
         depth_from_msg(short)
+
+
+def test_a_track_predicted_beyond_the_image_falls_back_to_a_full_search():
+    """A hand that rushes towards the camera and up predicts the next palm off the image: the empty tracking
+    window (which made OpenCV crash the process) holds no candidate, and the full search finds the hand."""
+    from jaco_hand_teleop.detection.candidate_segmentation import find_candidates
+    from jaco_hand_teleop.detection.depth_image import prepare_depth
+    frame = render_scene(Scene(hand=HandPose((0.0, 0.0, 0.8))), CAM, np.random.default_rng(0), with_rgb=False)
+    image = prepare_depth(frame.depth_mm, CAM.width, CAM.height, 4, 0.4, 4.0)
+    assert list(find_candidates(image, CAM.fx, CAM.fy, DetectorConfig(), (0, 0, 0, 160))) == []
+    detector = HandDetector(CAM, DetectorConfig())
+    detector.tracker.update(0.0, np.array([0.0, -0.3, 0.9]))
+    detector.tracker.update(1 / 30, np.array([0.0, -0.45, 0.6]))  # 4.5 m/s up, 9 m/s nearer: off the image next
+    det = detector.detect(frame.depth_mm, 2 / 30)
+    assert det.observation.present and not det.tracked
+    assert np.linalg.norm(det.observation.position - frame.truth.position) < 0.03

@@ -172,6 +172,8 @@ def find_candidates(image: DepthImage, fx: float, fy: float, cfg: DetectorConfig
     (no part of it can be nearer) and is cut into depth bands when its turn comes."""
     shape = image.coarse.shape
     r0, c0, r1, c1 = window if window is not None else (0, 0, shape[0], shape[1])
+    if r1 <= r0 or c1 <= c0:
+        return  # an empty window (a track predicted beyond the image) holds no candidate
     depth = image.coarse[r0:r1, c0:c1]
     if depth_range is not None:
         depth = np.where((depth >= depth_range[0]) & (depth <= depth_range[1]), depth, np.float32(0))
