@@ -85,7 +85,10 @@ def test_a_track_predicted_beyond_the_image_falls_back_to_a_full_search():
     assert list(find_candidates(image, CAM.fx, CAM.fy, DetectorConfig(), (0, 0, 0, 160))) == []
     detector = HandDetector(CAM, DetectorConfig())
     detector.tracker.update(0.0, np.array([0.0, -0.3, 0.9]))
-    detector.tracker.update(1 / 30, np.array([0.0, -0.45, 0.6]))  # 4.5 m/s up, 9 m/s nearer: off the image next
+    detector.tracker.update(1 / 30, np.array([0.0, -0.4, 0.75]))  # 3 m/s up, 4.5 m/s nearer: off the image next
+    prediction = detector.tracker.predict(2 / 30)
+    (row0, _, row1, _), _ = detector._window(prediction, 4, (120, 160))
+    assert row1 <= row0  # the window really is empty
     det = detector.detect(frame.depth_mm, 2 / 30)
     assert det.observation.present and not det.tracked
     assert np.linalg.norm(det.observation.position - frame.truth.position) < 0.03

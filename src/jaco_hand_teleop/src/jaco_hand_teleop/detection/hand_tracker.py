@@ -45,9 +45,9 @@ class HandTracker:
         if position is None:
             return
         position = np.asarray(position, float)
-        if self._position is not None and stamp > self._stamp:
+        if self._continues(stamp, position):
             self._velocity = (position - self._position) / (stamp - self._stamp)
-        else:
+        else:  # a new track: a jump (another object, or the hand found again elsewhere) has no velocity
             self._velocity = np.zeros(3)
         self._position, self._stamp, self._seen = position, stamp, stamp
 
@@ -55,3 +55,10 @@ class HandTracker:
         """Forget the track: the next frame gets a full search."""
         self._position = None
         self._velocity = np.zeros(3)
+
+    def _continues(self, stamp: float, position: np.ndarray) -> bool:
+        """Whether ``position`` [m] at ``stamp`` [s] lies within track_max_jump of the track's prediction."""
+        if self._position is None or stamp <= self._stamp:
+            return False
+        predicted = self._position + self._velocity * min(stamp - self._stamp, MAX_PREDICTION_STEP)
+        return float(np.linalg.norm(position - predicted)) <= self._cfg.track_max_jump
