@@ -101,8 +101,8 @@ def openness_rows(job):
         if not (truth.present and found.observation.present):
             continue
         image = prepare_depth(depth_mm, CAM.width, CAM.height, cfg.coarse_step, cfg.min_range, cfg.max_range)
-        radius = found.parts.palm_radius * found.parts.surface_depth / detector.focal
-        features.append(openness_model.openness_features(image, found.openness, found.pose, radius, detector.focal))
+        features.append(openness_model.openness_features(image, found.openness, found.pose,
+                                                         found.parts.palm_radius_m(detector.focal), detector.focal))
         labels.append(truth.is_open)
     return np.array(features).reshape(-1, len(openness_model.FEATURE_NAMES)), np.array(labels, bool)
 
@@ -134,8 +134,8 @@ def boosted_trees(model, feature_names) -> BoostedTrees:
         leaf = nodes["is_leaf"].astype(bool)
         fields["feature"].append(nodes["feature_idx"].astype(np.int64))
         fields["threshold"].append(nodes["num_threshold"].astype(np.float64))
-        fields["left"].append(np.where(leaf, 0, nodes["left"]).astype(np.int64) + offset)
-        fields["right"].append(np.where(leaf, 0, nodes["right"]).astype(np.int64) + offset)
+        fields["left"].append(nodes["left"].astype(np.int64) + offset)  # leaves: BoostedTrees links them to
+        fields["right"].append(nodes["right"].astype(np.int64) + offset)  # themselves
         fields["value"].append(np.where(leaf, nodes["value"], 0.0).astype(np.float64))
         fields["is_leaf"].append(leaf)
         offset += len(nodes)

@@ -104,7 +104,7 @@ def test_depth_context_marks_holes_and_samples_off_the_image():
     image[:, :80] = 1.0
     samples = depth_context.ring_samples(np.array([10]), np.array([79]), np.array([1.0]), 145.0, image.shape)
     values = depth_context.relative_depth(image, samples, np.array([1.0]))[0]
-    offsets = depth_context.ring_offsets()
+    offsets = depth_context.RING_OFFSETS
     rows, cols = 10 + offsets[:, 0] * 145.0, 79 + offsets[:, 1] * 145.0
     off = (np.round(rows) < 0) | (np.round(rows) >= 120)
     assert off.any() and np.all(values[off] == depth_context.OFF_IMAGE)

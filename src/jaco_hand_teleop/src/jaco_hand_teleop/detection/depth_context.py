@@ -11,11 +11,13 @@ OFF_IMAGE = -1.0       # value of a sample outside the image: unknown
 NEAREST = -0.3         # [m] nearer samples are clipped to this
 
 
-def ring_offsets() -> np.ndarray:
-    """(K, 2) [m] (down, right) offsets of the samples, ring by ring from the innermost."""
+def _ring_offsets() -> np.ndarray:
     angles = np.arange(RING_DIRECTIONS) * 2.0 * np.pi / RING_DIRECTIONS
     radii = np.asarray(RING_RADII)[:, None]
     return np.stack([(radii * np.cos(angles)).ravel(), (radii * np.sin(angles)).ravel()], axis=1)
+
+
+RING_OFFSETS = _ring_offsets()  # (K, 2) [m] (down, right) sample offsets, ring by ring from the innermost
 
 
 def context_names(prefix: str) -> Tuple[str, ...]:
@@ -29,7 +31,7 @@ def ring_samples(rows: np.ndarray, cols: np.ndarray, depth: np.ndarray, focal: f
     """(rows, cols, inside), each N x K: the pixels [px] of the ring samples around the N points (``rows``,
     ``cols``) [px] at ``depth`` [m] (N,) in an image of ``shape`` with focal length ``focal`` [px]; inside is
     False for samples beyond the image border (their rows/cols are clipped into it)."""
-    offsets = ring_offsets()
+    offsets = RING_OFFSETS
     scale = focal / np.asarray(depth, dtype=np.float64)  # [px per m]
     sample_rows = np.round(np.asarray(rows)[:, None] + offsets[None, :, 0] * scale[:, None]).astype(np.intp)
     sample_cols = np.round(np.asarray(cols)[:, None] + offsets[None, :, 1] * scale[:, None]).astype(np.intp)

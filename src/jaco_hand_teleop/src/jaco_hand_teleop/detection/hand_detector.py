@@ -133,13 +133,15 @@ class HandDetector:
         if models.palm_chooser is not None:
             tries, taken = models.palm_chooser.choose(image, candidates, MAX_REFINED, self.focal, cfg)
         rest = itertools.islice(candidates, MAX_REFINED - len(taken))
+        tried = {(t.box, t.centre) for t in tries}  # a scored pick already tried as a likely palm failed once
+        untried = [c for c in taken if (c.box, c.centre) not in tried]
         examined = 0
-        for candidate in itertools.chain(tries, taken, rest):
+        for candidate in itertools.chain(tries, untried, rest):
             examined += 1
             parts = extract_hand_parts(image, candidate, self.focal, cfg)
             if parts is None:
                 continue
-            radius = parts.palm_radius * parts.surface_depth / self.focal
+            radius = parts.palm_radius_m(self.focal)
             if not cfg.min_palm_radius <= radius <= cfg.max_palm_radius:
                 continue
             pose = estimate_palm_pose(parts, cam, cfg)

@@ -42,6 +42,10 @@ class HandParts:
     forearm: np.ndarray       # bool: thick parts farther than forearm_distance_ratio * palm_radius
     radial: np.ndarray        # float32 [palm radii] distance of each pixel from the centre
 
+    def palm_radius_m(self, focal: float) -> float:
+        """[m] the palm radius at the palm surface's depth, for a camera of focal length ``focal`` [px]."""
+        return self.palm_radius * self.surface_depth / focal
+
     def image_pixels(self, rows, cols):
         """(u, v) [image px] of crop pixels (``rows``, ``cols``) [crop px]."""
         return self.origin[1] + self.step * cols, self.origin[0] + self.step * rows
