@@ -28,10 +28,11 @@ apt:
 
 venv: apt $(STAMPS)/venv
 
-$(STAMPS)/venv: requirements.txt constraints.txt
+$(STAMPS)/venv: requirements.txt requirements-nodeps.txt constraints.txt
 	@echo "[setup] creating virtual environment $(VENV)"
 	@test -x $(VENV)/bin/python3 || /usr/bin/python3 -m venv --system-site-packages $(VENV)
 	@$(VENV)/bin/pip install -q --disable-pip-version-check -c constraints.txt -r requirements.txt
+	@$(VENV)/bin/pip install -q --disable-pip-version-check --no-deps -c constraints.txt -r requirements-nodeps.txt
 	@mkdir -p $(STAMPS) && touch $@
 
 build: venv $(STAMPS)/build
