@@ -3,7 +3,10 @@
 
 The terminal shows the session report, the routine's phases, warnings and errors; the whole roslaunch output goes
 to out/demo.log. Arguments are passed to roslaunch (e.g. `mode:=joystick real_time_factor:=0.5 rviz:=true`);
-`--verbose` shows everything."""
+`--verbose` shows everything; `--help` prints this text. Exit status: 0 the session passed, 1 it failed, 2 a
+malformed argument.
+
+Usage: python3 tools/demo.py [--verbose] [name:=value ...]"""
 import json
 import os
 import socket
@@ -44,7 +47,15 @@ def run(args, verbose: bool) -> bool:
 
 
 def main() -> int:
+    if any(a in ("-h", "--help") for a in sys.argv[1:]):
+        print(__doc__)
+        return 0
     args = [a for a in sys.argv[1:] if a != "--verbose"]
+    malformed = [a for a in args if ":=" not in a or a.startswith(":=")]
+    if malformed:
+        print(f"[demo] not a launch argument (want name:=value, or --verbose): {' '.join(malformed)}",
+              file=sys.stderr)
+        return 2
     os.makedirs(OUT, exist_ok=True)
     if os.path.exists(REPORT):
         os.remove(REPORT)
