@@ -11,4 +11,7 @@ unset _jht_scripts
 export ROS_PACKAGE_PATH="$_jht_root/tests/integration:$ROS_PACKAGE_PATH"
 export ROS_HOME="${ROS_HOME:-$_jht_root/.make/ros_home}"
 export PYTHONDONTWRITEBYTECODE=1
+# Debian's numpy runs on the pthread OpenBLAS: with more than one BLAS thread, a 6x6 solve on a busy two-core
+# machine stalls now and then (p99 7-15 ms against 0.04-0.06 ms on one thread, measured); our matrices are tiny
+export OPENBLAS_NUM_THREADS="${OPENBLAS_NUM_THREADS:-1}"
 unset _jht_root
