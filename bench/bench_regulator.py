@@ -10,6 +10,7 @@ import numpy as np
 import pybullet_data
 
 from jaco_description.model_paths import BASE_LINK, TIP_LINK, urdf_path
+from jaco_hand_teleop.camera.camera_mount import OPTICAL_IN_BODY, CameraMountConfig
 from jaco_hand_teleop.config_loading import load_config
 from jaco_hand_teleop.control.regulator import Regulator
 from jaco_hand_teleop.control.regulator_config import RegulatorConfig
@@ -35,6 +36,7 @@ def main(argv) -> int:
         chain = KinematicChain.from_urdf_file(path, base, tip)
         for mode in ("tracking", "joystick"):
             reg = Regulator(chain, load_config(RegulatorConfig, {"mode": mode}))
+            reg.set_camera_pose(CameraMountConfig().body_pose() @ OPTICAL_IN_BODY)  # the default mount
             q, step_times, baseline, states = q0.copy(), [], [], set()
             for i in range(steps):
                 t = i * DT

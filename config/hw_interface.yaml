@@ -31,5 +31,9 @@ hw_interface:
     serial: ""                # arm serial number; empty = the first arm found
     check_usb: true           # look for USB vendor 0x22CD first, for a one-line diagnosis
     finger_closed: 6800.0     # [ticks] finger reading when closed: ~6800 Jaco2, ~5400 Jaco v1
-    start_attempts: 5         # GetDevices attempts at start (the SDK's intermittent error 1015)
-    init_fingers: true        # InitFingers at start (moves the fingers once)
+    finger_speed: 3000.0      # [ticks/s] fastest finger velocity sent (0..6800 ticks in ~2.3 s)
+    start_timeout: 5.0        # [s] keep retrying InitAPI/GetDevices this long at start (the SDK's intermittent error 1015)
+    start_retry_interval: 0.5 # [s] pause between those attempts
+    init_fingers: false       # InitFingers at start: opens and closes the fingers (drops a held object); once after power-up
+    home_on_start: false      # MoveHome at start when the arm is retracted or not initialised (the arm moves); false = refuse to start
+    home_timeout: 30.0        # [s] longest wait for the arm to report ready after MoveHome

@@ -14,11 +14,8 @@ regulator:
   pi_k_i: -0.2154                # [1 per step] K_I of u(i) = K_I u(i-1) + K_I (e(i) - e(i-1)) + K_P e(i)
   pi_k_p: 0.3197                 # [1 per step] K_P of the same
   track_orientation: false       # true: 6-DOF arms also follow the palm's rotation (when the detector knows it)
-  # --- camera -> robot base (static tf base_link -> camera_frame is published from these)
-  camera_frame: camera_depth_optical_frame
-  camera_xyz: [0.0, 0.0, 0.4]    # [m] camera origin in the base frame
-  camera_rpy: [-1.5707963, 0.0, -1.5707963]  # [rad] fixed-axis roll, pitch, yaw: optical z = +x_base (faces the
-                                 # user standing in front of the robot), optical x = -y_base, optical y = -z_base
+  # --- camera -> robot base: looked up in tf, base_link -> the frame of each /hand (the camera's driver, or
+  # the camera_mount node from config/camera_mount.yaml for the project's own cameras); none = the arm stays stopped
   motion_scale: 0.5              # [1] tool displacement per palm displacement
   # --- hand input
   hand_timeout: 0.1              # [s] older observations stop the arm (about 3 camera frames)

@@ -10,5 +10,6 @@
   <group if="$(arg scripted_hand)">
     <rosparam command="load" file="$(dirname)/../config/scripted_hand.yaml"/>
     <node name="scripted_hand" pkg="jaco_hand_teleop" type="scripted_hand" output="screen"/>
+    <include file="$(dirname)/camera_mount.launch"/>  <!-- tf base -> the scripted palm's frame -->
   </group>
 </launch>

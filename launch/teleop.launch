@@ -1,12 +1,19 @@
 <launch>
   <!-- Hand teleoperation on real hardware: Kinect v1 -> hand detector -> regulator -> the Jaco over Kinova's SDK,
        with robot_state_publisher for tf. Either end can be its simulation instead:
-       roslaunch launch/teleop.launch [camera:=kinect|synthetic_camera] [arm:=kinova|pybullet]
+       roslaunch launch/teleop.launch [camera:=kinect|realsense|synthetic_camera|external] [arm:=kinova|pybullet]
                                       [variant:=j2n6s300|jaco_v1] [mode:=tracking|joystick] [rviz:=true]
-       Before the first run with a real camera, set where it is: camera_xyz / camera_rpy in config/regulator.yaml
-       (the camera's optical frame in the arm's base frame). The arm moves only while an engaged hand is tracked;
+       Any other ROS camera: camera:=external depth:=/its/depth camera_info:=/its/camera_info [rgb:=/its/rgb]; its
+       driver's tf is used as it is. The regulator looks the camera up in tf (robot base -> the images' frame):
+       for the project's cameras (and external with mount:=true) config/camera_mount.yaml says where camera_link is;
+       measure it or run calibrate_camera_mount once. The arm moves only while an engaged hand is tracked;
        it stops when the hand is lost, on /hw_interface/hold, and when a node dies (the hw_interface watchdog). -->
-  <arg name="camera" default="kinect" doc="kinect (libfreenect) | synthetic_camera (the synthetic person)"/>
+  <arg name="camera" default="kinect"
+       doc="kinect (libfreenect) | realsense (pyrealsense2) | synthetic_camera (the synthetic person) | external"/>
+  <arg name="depth" default="/camera/depth/image_raw" doc="depth topic (16UC1 [mm] or 32FC1 [m])"/>
+  <arg name="camera_info" default="/camera/depth/camera_info" doc="the depth image's CameraInfo topic"/>
+  <arg name="rgb" default="/camera/rgb/image_raw" doc="RGB topic (registered to depth when both are used)"/>
+  <arg name="mount" default="false" doc="with camera:=external: publish base -> camera_link (config/camera_mount.yaml)"/>
   <arg name="arm" default="kinova" doc="kinova (the Jaco on USB) | pybullet (simulation)"/>
   <arg name="variant" default="j2n6s300" doc="j2n6s300 (Jaco2) | jaco_v1"/>
   <arg name="mode" default="tracking" doc="tracking (tool follows the palm) | joystick"/>
@@ -23,8 +30,15 @@
     <arg name="sim_time" value="$(arg sim_time)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
   </include>
-  <include file="$(dirname)/$(arg camera).launch"/>
-  <include file="$(dirname)/detector.launch"/>
+  <include file="$(dirname)/$(arg camera).launch" unless="$(eval camera == 'external')"/>
+  <include file="$(dirname)/external.launch" if="$(eval camera == 'external')">
+    <arg name="mount" value="$(arg mount)"/>
+  </include>
+  <include file="$(dirname)/detector.launch">
+    <arg name="depth" value="$(arg depth)"/>
+    <arg name="camera_info" value="$(arg camera_info)"/>
+    <arg name="rgb" value="$(arg rgb)"/>
+  </include>
   <include file="$(dirname)/regulator.launch">
     <arg name="mode" value="$(arg mode)"/>
   </include>

@@ -19,6 +19,9 @@ class DemoChain(unittest.TestCase):
         chain = KinematicChain.from_urdf_string(rospy.get_param("/robot_description"), BASE_LINK, TIP_LINK)
         amplitude = rospy.get_param("/synthetic_camera/routine/amplitude")
         scale = rospy.get_param("/regulator/motion_scale")
+        # where the palm's first move (optical +x, the user's right) takes the tool in the base frame (by hand
+        # from the camera's tf: the default mount faces +x_base, so optical x = -y_base)
+        axis = np.asarray(rospy.get_param("~first_move_axis", [0.0, -1.0, 0.0]), float)
         truth, hands, tool, states = {}, {}, [], []
 
         def palm(msg):
@@ -54,17 +57,18 @@ class DemoChain(unittest.TestCase):
         t_engage = engaged[0]
         start = next(p for t, p in tool if t >= t_engage)
         moved = np.array([p - start for t, p in tool if t >= t_engage])
-        # palm +x (optical, the user's right) by `amplitude` out and back: tool along base -y by scale x amplitude
+        # palm +x (optical, the user's right) by `amplitude` out and back: tool along `axis` by scale x amplitude
         expected = scale * amplitude
-        self.assertAlmostEqual(-moved[:, 1].min(), expected, delta=0.35 * expected)
-        # off the y axis only the detector's noise (palm error p90 ~15 mm, x 0.5) moves the tool: a wrong axis
+        along = moved @ axis
+        self.assertAlmostEqual(along.max(), expected, delta=0.35 * expected)
+        # off that axis only the detector's noise (palm error p90 ~15 mm, x 0.5) moves the tool: a wrong axis
         # mapping would put the whole excursion there
-        off_axis = np.linalg.norm(moved[:, [0, 2]], axis=1)
-        rospy.loginfo("demo_chain: %d/%d hands found, palm error median %.1f mm; tool -y peak %.1f mm (expected "
-                      "%.1f), off-axis p90 %.1f mm, max %.1f mm", len(found), len(shown), 1e3 * np.median(errors),
-                      -1e3 * moved[:, 1].min(), 1e3 * expected, 1e3 * np.percentile(off_axis, 90),
-                      1e3 * off_axis.max())
-        self.assertLess(np.percentile(off_axis, 90), 0.5 * expected, "the tool strayed off the y axis")
+        off_axis = np.linalg.norm(moved - np.outer(along, axis), axis=1)
+        rospy.loginfo("demo_chain: %d/%d hands found, palm error median %.1f mm; tool peak along %s %.1f mm "
+                      "(expected %.1f), off-axis p90 %.1f mm, max %.1f mm", len(found), len(shown),
+                      1e3 * np.median(errors), axis.tolist(), 1e3 * along.max(), 1e3 * expected,
+                      1e3 * np.percentile(off_axis, 90), 1e3 * off_axis.max())
+        self.assertLess(np.percentile(off_axis, 90), 0.5 * expected, "the tool strayed off the expected axis")
 
 
 if __name__ == "__main__":

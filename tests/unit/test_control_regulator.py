@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from control_arms import JACO_HOME, arm_3dof_chain, jaco_chain
+from jaco_hand_teleop.camera.camera_mount import OPTICAL_IN_BODY, CameraMountConfig
 from jaco_hand_teleop.config_loading import load_config, load_yaml_section
 from jaco_hand_teleop.control.regulator import Regulator
 from jaco_hand_teleop.control.regulator_config import RegulatorConfig
@@ -17,6 +18,15 @@ from jaco_hand_teleop.msg import TeleopStatus
 REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 DT = 0.01
 PALM0 = np.array([0.0, 0.0, 0.8])   # [m, optical frame] hand 0.8 m in front of the camera
+
+
+def mounted_regulator(chain, cfg):
+    """A regulator with the camera at the default mount of config/camera_mount.yaml (facing the user)."""
+    reg = Regulator(chain, cfg)
+    mount = load_config(CameraMountConfig, load_yaml_section(os.path.join(REPO, "config", "camera_mount.yaml"),
+                                                              "camera_mount"))
+    reg.set_camera_pose(mount.body_pose() @ OPTICAL_IN_BODY)
+    return reg
 
 
 def hand(t, position=PALM0, **kw):
@@ -41,7 +51,7 @@ def run(chain, reg, q, palm_of_t, t0, t1, **kw):
 
 
 def engaged(chain, cfg=None):
-    reg = Regulator(chain, cfg or load_config(RegulatorConfig, {}))
+    reg = mounted_regulator(chain, cfg or load_config(RegulatorConfig, {}))
     q = JACO_HOME.copy() if chain.dof == 6 else np.array([0.3, 0.5, 0.8])
     q, outs = run(chain, reg, q, lambda t: PALM0, 0.0, 0.7)
     assert outs[-1].state == TeleopState.TRACKING
@@ -72,7 +82,7 @@ def test_tool_moves_the_way_the_user_expects(jaco, move_optical, expected_base):
 
 
 def test_engage_needs_a_still_hand_for_the_dwell_time(jaco):
-    reg = Regulator(jaco, load_config(RegulatorConfig, {}))
+    reg = mounted_regulator(jaco, load_config(RegulatorConfig, {}))
     _, outs = run(jaco, reg, JACO_HOME, lambda t: PALM0 + [0.03 * np.sin(8 * t), 0.0, 0.0], 0.0, 2.0)
     assert all(o.state == TeleopState.ENGAGING and not o.joint_velocity.any() for o in outs)
     _, outs = run(jaco, reg, JACO_HOME, lambda t: PALM0, 2.0, 2.7)
@@ -120,7 +130,7 @@ def test_nan_input_never_gives_nan_output(jaco, bad):
 
 
 def test_missing_joint_state_is_idle_at_start_and_an_error_later(jaco):
-    reg = Regulator(jaco, load_config(RegulatorConfig, {}))
+    reg = mounted_regulator(jaco, load_config(RegulatorConfig, {}))
     out = reg.step(None, hand(0.0), 0.0)
     assert out.state == TeleopState.IDLE and "waiting" in out.message and not out.joint_velocity.any()
     reg, q = engaged(jaco)
@@ -178,7 +188,7 @@ def test_fist_closes_the_gripper_after_the_hysteresis(jaco):
 
 def test_joystick_dead_zone_and_direction(jaco):
     cfg = load_config(RegulatorConfig, {"mode": "joystick"})
-    reg = Regulator(jaco, cfg)
+    reg = mounted_regulator(jaco, cfg)
     q, outs = run(jaco, reg, JACO_HOME.copy(), lambda t: PALM0, 0.0, 0.7)
     assert outs[-1].state == TeleopState.JOYSTICK
     start = jaco.fk(q)[:3, 3]

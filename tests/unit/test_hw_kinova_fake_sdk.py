@@ -71,9 +71,29 @@ def _angles(sdk):
     return np.array(values[:6])
 
 
-def _backend(sdk, **config):
+def _fingers(sdk):
+    values = (ctypes.c_double * 3)()
+    sdk.FakeKinova_GetFingers(values)
+    return np.array(values[:])
+
+
+class SteppedClock:
+    """A clock [s] that only advances when slept on, recording the sleeps."""
+
+    def __init__(self):
+        self.now, self.sleeps = 0.0, []
+
+    def __call__(self):
+        return self.now
+
+    def sleep(self, seconds):
+        self.sleeps.append(seconds)
+        self.now += seconds
+
+
+def _backend(sdk, clock=None, **config):
     limits = RobotLimits.from_urdf(load_urdf_file(urdf_path()), JACO_ARM_JOINTS, JACO_FINGER_JOINTS)
-    backend = KinovaBackend(limits, "")
+    backend = KinovaBackend(limits, "", **(dict(sleep=clock.sleep, clock=clock) if clock else {}))
     backend.init(load_config(KinovaConfig, dict(dict(sdk_path=sdk.path, check_usb=False), **config)), 0.0)
     return backend
 
@@ -108,13 +128,21 @@ def test_struct_layouts_match_the_c_compiler_and_kinova_sizes(sdk):
 
 def test_start_sequence_is_kinovas_and_angles_come_back_in_radians(sdk):
     backend = _backend(sdk)
-    assert _calls(sdk)[:6] == ["InitAPI", "GetDevices", "SetActiveDevice", "StartControlAPI", "SetAngularControl",
-                               "InitFingers"]
+    assert _calls(sdk) == ["InitAPI", "GetDevices", "SetActiveDevice", "StartControlAPI", "SetAngularControl",
+                           "GetQuickStatus"]
     assert backend.serial == "PJ00900006161250001"
     assert backend.state.arm_position.tolist() == pytest.approx(np.radians(START_DEGREES), abs=1e-5)
     assert backend.state.arm_effort.tolist() == pytest.approx([0.5, 1.0, 1.5, 2.0, 2.5, 3.0])
 
 
+def test_a_start_never_moves_the_fingers_unless_init_fingers_is_set(sdk):
+    sdk.FakeKinova_SetFingers((ctypes.c_double * 3)(5000.0, 5000.0, 5000.0))  # holding an object
+    loop = _loop(_backend(sdk))
+    assert "InitFingers" not in _calls(sdk)
+    _stream(loop, 0.3, [0.1, 0, 0, 0, 0, 0])
+    assert _fingers(sdk) == pytest.approx([5000.0] * 3, abs=1.0)  # the held closure is kept
+    _backend(sdk, init_fingers=True)
+    assert _calls(sdk).count("InitFingers") == 1
 def test_raw_angles_beyond_a_turn_are_unwrapped_and_stay_continuous(sdk):
     backend = _backend(sdk)
     sdk.FakeKinova_SetAngles((ctypes.c_double * 7)(275.29 + 720, 167.58 - 360, 57.41, 359.9, 82.84, 75.82, 0))
@@ -127,7 +155,7 @@ def test_raw_angles_beyond_a_turn_are_unwrapped_and_stay_continuous(sdk):
     assert backend.state.arm_position[3] - q[3] == pytest.approx(math.radians(0.2), abs=1e-5)
 
 
-def test_stream_is_100_hz_angular_velocity_in_degrees_per_second(sdk):
+def test_stream_is_100_hz_angular_velocity_in_degrees_per_second_with_finger_velocities(sdk):
     loop = _loop(_backend(sdk))
     loop.command_gripper(0.5)
     velocity = [0.1, -0.05, 0.08, 0.2, -0.2, 0.3]  # [rad/s]
@@ -136,10 +164,14 @@ def test_stream_is_100_hz_angular_velocity_in_degrees_per_second(sdk):
     moved = _angles(sdk) - before
     records = _records(sdk)
     point = records[-1][1].Position
-    assert point.Type == kinova_sdk.ANGULAR_VELOCITY and point.HandMode == kinova_sdk.POSITION_MODE
+    # kinova-ros's joint-velocity points carry no finger position target; the fingers ride in the same point as
+    # velocities (VELOCITY_MODE), so they stop with the stream
+    assert point.Type == kinova_sdk.ANGULAR_VELOCITY
+    assert all(p.Position.HandMode == kinova_sdk.VELOCITY_MODE for _, p in records)
     sent = [getattr(point.Actuators, f"Actuator{i}") for i in range(1, 8)]
     assert sent == pytest.approx(list(np.degrees(velocity)) + [0.0], rel=1e-6)
-    assert [point.Fingers.Finger1, point.Fingers.Finger2, point.Fingers.Finger3] == [3400.0] * 3
+    first = records[0][1].Position.Fingers
+    assert [first.Finger1, first.Finger2, first.Finger3] == pytest.approx([3000.0] * 3)  # finger_speed [ticks/s]
     intervals = np.diff([stamp for stamp, _ in records])
     assert np.median(intervals) == pytest.approx(PERIOD, abs=0.0005)
     assert sdk.FakeKinova_MaxFifo() <= 3  # the arm's FIFO never fills: it stops when the stream stops
@@ -148,8 +180,28 @@ def test_stream_is_100_hz_angular_velocity_in_degrees_per_second(sdk):
     seconds_of_motion = moved / np.degrees(velocity)
     assert seconds_of_motion == pytest.approx(np.full(6, seconds_of_motion[0]), rel=1e-3)
     assert 0.5 < seconds_of_motion[0] <= 1.0 + PERIOD
+    # the fingers go on to half closure (3400 ticks of finger_closed 6800) at 3000 ticks/s, after the arm stopped
+    _stream(loop, 0.6, None)
+    assert _fingers(sdk) == pytest.approx([3400.0] * 3, abs=20.0)
 
 
+def test_reported_velocity_is_the_true_speed_although_the_sdk_reports_half(sdk):
+    loop = _loop(_backend(sdk))
+    samples = []
+    start = time.monotonic()
+    pacer = RatePacer(PERIOD, time.monotonic, time.sleep)
+    while time.monotonic() - start < 0.6:
+        t = pacer.wait() - start
+        loop.command_velocity([0.2, 0, 0, 0, -0.3, 0], t)
+        loop.update(t, PERIOD)
+        samples.append((time.monotonic(), _angles(sdk), loop.backend.state.arm_velocity.copy()))
+    late = samples[len(samples) // 3:]
+    stamps = np.array([s[0] for s in late])
+    angles = np.radians(np.array([s[1] for s in late]))
+    slope = np.polyfit(stamps, angles, 1)[0]  # the fake's real joint speed by finite differences [rad/s]
+    reported = np.median(np.array([s[2] for s in late]), axis=0)
+    assert slope[[0, 4]] == pytest.approx([0.2, -0.3], rel=0.05)
+    assert reported == pytest.approx(slope, abs=0.01)
 def test_when_commands_stop_the_stream_goes_to_zero_and_the_arm_stops(sdk):
     loop = _loop(_backend(sdk))
     t = _stream(loop, 0.3, [0.2, 0, 0, 0, 0, 0])
@@ -164,27 +216,60 @@ def test_when_commands_stop_the_stream_goes_to_zero_and_the_arm_stops(sdk):
     assert _angles(sdk) == pytest.approx(resting)
 
 
-def test_intermittent_1015_at_start_is_retried(sdk):
-    sdk.FakeKinova_SetFaults(b"start1015=2")
-    backend = _backend(sdk)
-    assert _calls(sdk)[:6] == ["InitAPI", "GetDevices", "RefresDevicesList", "GetDevices", "RefresDevicesList",
-                               "GetDevices"]
+def test_intermittent_1015_at_start_is_retried_at_a_steady_pace(sdk):
+    sdk.FakeKinova_SetFaults(b"init1015=2,start1015=2")
+    clock = SteppedClock()
+    backend = _backend(sdk, clock, start_retry_interval=0.25, start_timeout=5.0)
+    assert _calls(sdk)[:8] == ["InitAPI", "InitAPI", "InitAPI", "GetDevices", "RefresDevicesList", "GetDevices",
+                               "RefresDevicesList", "GetDevices"]
+    assert clock.sleeps == [0.25] * 4  # one pause between attempts, none after the success
     assert backend.serial
 
 
-def test_no_device_gives_one_clear_line(sdk):
+def test_no_device_within_the_start_timeout_gives_one_clear_line_and_closes_the_api(sdk):
     sdk.FakeKinova_SetFaults(b"nodevice=1")
-    with pytest.raises(HardwareError, match=r"no Jaco found by the Kinova SDK: ERROR_NO_DEVICE_FOUND \(1015\) "
-                                            r"after 5 attempts; check power and cable"):
+    clock = SteppedClock()
+    with pytest.raises(HardwareError, match=r"^no Jaco found by the Kinova SDK: ERROR_NO_DEVICE_FOUND \(1015\) "
+                                            r"after 11 attempts in 5\.0 s; check power and cable$"):
+        _backend(sdk, clock, start_retry_interval=0.5, start_timeout=5.0)
+    assert clock.now == pytest.approx(5.0) and _calls(sdk)[-1] == "CloseAPI"
+
+
+def test_a_failed_or_interrupted_start_closes_the_api(sdk):
+    with pytest.raises(HardwareError, match="serial: no arm 'PJ1'; connected arms are: PJ00900006161250001"):
+        _backend(sdk, serial="PJ1")
+    assert _calls(sdk)[-1] == "CloseAPI"
+
+    class Interrupted(SteppedClock):
+        def sleep(self, seconds):
+            raise KeyboardInterrupt  # SIGINT during the paced retries
+
+    sdk.FakeKinova_SetFaults(b"nodevice=1")
+    with pytest.raises(KeyboardInterrupt):
+        _backend(sdk, Interrupted())
+    assert _calls(sdk)[-2:] == ["GetDevices", "CloseAPI"]
+
+
+@pytest.mark.parametrize("retract_type, state", [(3, "RETRACT_STANDBY"), (6, "NOT_INITIALIZED")])
+def test_an_arm_that_is_not_ready_refuses_to_start_or_is_homed_when_asked(sdk, retract_type, state):
+    sdk.FakeKinova_SetFaults(f"retract={retract_type}".encode())
+    moved = (ctypes.c_double * 7)(10.0, 150.0, 30.0, 200.0, 90.0, 0.0, 0.0)
+    sdk.FakeKinova_SetAngles(moved)
+    with pytest.raises(HardwareError, match=rf"^the arm is not ready to stream: QuickStatus {state} "
+                                            rf"\({retract_type}: .*home_on_start: true"):
         _backend(sdk)
-
-
+    assert "MoveHome" not in _calls(sdk) and _calls(sdk)[-1] == "CloseAPI"
+    backend = _backend(sdk, home_on_start=True)
+    calls = _calls(sdk)
+    assert calls[calls.index("MoveHome") - 1] == "GetQuickStatus"
+    assert calls[calls.index("MoveHome") + 1:][:2] == ["GetQuickStatus", "SetAngularControl"]
+    assert backend.state.arm_position.tolist() == pytest.approx(np.radians(START_DEGREES), abs=1e-5)  # at home
 def test_arm_on_usb_but_not_in_the_sdk_means_usb_busy(sdk, monkeypatch):
     import jaco_hw_interface.kinova_backend as kinova_backend
     monkeypatch.setattr(kinova_backend, "require_kinova_device", lambda: ["1:7"])
     sdk.FakeKinova_SetFaults(b"nodevice=1")
     with pytest.raises(HardwareError, match="USB busy: another program holds the arm"):
-        _backend(sdk, check_usb=True)
+        _backend(sdk, SteppedClock(), check_usb=True)
 
 
 def test_missing_sdk_names_the_path_and_the_parameter(tmp_path):
@@ -202,9 +287,10 @@ def test_comm_timeout_mid_run_stops_reports_and_reconnects_without_moving(sdk):
     assert received == 9
     t = _stream(loop, 0.3, None, t0=t)  # reconnection attempts every 0.1 s: the first fails (1015), then it works
     assert loop.mode is LoopMode.HOLDING and loop.counters["reconnects"] == 1
-    # the first attempt's InitAPI fails; the second redoes the start sequence without InitFingers, drops the FIFO
+    # the first attempt's InitAPI fails; the second redoes the start sequence without InitFingers, checks the arm
+    # is ready, drops the FIFO
     assert _calls(sdk)[6:] == ["CloseAPI", "InitAPI", "CloseAPI", "InitAPI", "GetDevices", "SetActiveDevice",
-                               "StartControlAPI", "SetAngularControl", "EraseAllTrajectories"]
+                               "StartControlAPI", "SetAngularControl", "GetQuickStatus", "EraseAllTrajectories"]
     resumed = [p.Position.Actuators for _, p in _records(sdk)[received:]]
     assert resumed and all(a.Actuator1 == 0.0 for a in resumed)  # on hold after reconnecting: zero only
     assert sdk.FakeKinova_SendCount() - sends == len(resumed)   # nothing was sent while the link was down

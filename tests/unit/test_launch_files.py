@@ -18,8 +18,9 @@ def _load(name, *args, monkeypatch):
 
 def test_teleop_defaults_to_the_real_kinect_and_jaco_and_one_arm_model(monkeypatch):
     cfg = _load("teleop.launch", "variant:=jaco_v1", monkeypatch=monkeypatch)
-    assert {n.name for n in cfg.nodes} == {"kinect", "hand_detector", "regulator", "hw_interface",
+    assert {n.name for n in cfg.nodes} == {"kinect", "camera_mount", "hand_detector", "regulator", "hw_interface",
                                            "robot_state_publisher"}
+    assert cfg.params["/camera_mount/optical_frames"].value == ["camera_depth_optical_frame"]
     assert cfg.params["/hw_interface/type"].value == "kinova"
     assert cfg.params["/regulator/urdf"].value == "robot_description"  # the arm tf shows, the one it drives
     assert cfg.params["/hw_interface/urdf_path"].value.endswith("jaco_v1.urdf")
@@ -39,3 +40,28 @@ def test_teleop_in_simulation_and_the_demo_on_top_of_it(monkeypatch):
 def test_an_unknown_camera_names_the_missing_launch_file(monkeypatch):
     with pytest.raises(RLException, match="webcam.launch"):
         _load("teleop.launch", "camera:=webcam", monkeypatch=monkeypatch)
+
+
+def _remaps(cfg, node):
+    return dict(next(n for n in cfg.nodes if n.name == node).remap_args)
+
+
+def test_an_external_camera_passes_its_topics_through_and_publishes_no_frames(monkeypatch):
+    cfg = _load("teleop.launch", "camera:=external", "depth:=/cam2/aligned_depth", "camera_info:=/cam2/info",
+                "rgb:=/cam2/color", monkeypatch=monkeypatch)
+    names = {n.name for n in cfg.nodes}
+    assert "camera_mount" not in names and not names & {"kinect", "synthetic_camera", "realsense"}
+    assert _remaps(cfg, "hand_detector") == {"/camera/depth/image_raw": "/cam2/aligned_depth",
+                                              "/camera/depth/camera_info": "/cam2/info",
+                                              "/camera/rgb/image_raw": "/cam2/color"}
+    mounted = _load("teleop.launch", "camera:=external", "mount:=true", monkeypatch=monkeypatch)
+    assert "camera_mount" in {n.name for n in mounted.nodes}
+    assert mounted.params["/camera_mount/optical_frames"].value == []   # the driver has its own optical frames
+
+
+def test_the_project_cameras_publish_their_mount_with_their_optical_frame(monkeypatch):
+    for camera, frame in (("synthetic_camera", "camera_depth_optical_frame"),
+                          ("realsense", "camera_color_optical_frame")):
+        cfg = _load("teleop.launch", f"camera:={camera}", "arm:=pybullet", monkeypatch=monkeypatch)
+        assert {camera, "camera_mount"} <= {n.name for n in cfg.nodes}
+        assert cfg.params["/camera_mount/optical_frames"].value == [frame]

@@ -1,15 +1,25 @@
 /* A stand-in for Kinova's USBCommandLayerUbuntu.so with the same C ABI and struct layouts, for tests without an arm.
  *
- * It integrates the commanded joint velocities like the arm's 100 Hz trajectory FIFO (each ANGULAR_VELOCITY point
- * is 10 ms of motion, at most 2000 queued), records every call and every point received (with CLOCK_MONOTONIC
- * time), and injects faults set by FakeKinova_SetFaults() or the FAKE_KINOVA_FAULTS environment variable:
+ * It integrates the commanded joint (and, in VELOCITY_MODE, finger) velocities like the arm's 100 Hz trajectory
+ * FIFO (each ANGULAR_VELOCITY point is 10 ms of motion, at most 2000 queued), reports velocities at half scale as
+ * the real GetAngularVelocity does (kinova-ros doubles them), records every call and every point received (with
+ * CLOCK_MONOTONIC time; appended to the file $FAKE_KINOVA_LOG too, as "call T NAME" and "point T TYPE HANDMODE
+ * A1..A7 F1..F3" lines, for tests in another process), and injects faults set by FakeKinova_SetFaults() or the
+ * FAKE_KINOVA_FAULTS environment variable:
+ *   "init1015=N"   the first N InitAPI calls fail with ERROR_NO_DEVICE_FOUND (the intermittent 1015 at start)
  *   "start1015=N"  the first N GetDevices calls find no device (result ERROR_NO_DEVICE_FOUND)
  *   "nodevice=1"   GetDevices never finds a device
  *   "comm1022=K"   from the K-th SendAdvanceTrajectory on, every arm call fails with ERROR_COMM_TIMEOUT until
  *                  InitAPI runs again (after the first "reinitfail=M" InitAPI calls, which fail with 1015)
+ *   "retract=R"    GetQuickStatus reports RetractType R (3 = RETRACT_STANDBY, 6 = NOT_INITIALIZED) until MoveHome,
+ *                  which puts the arm at Kinova's home, READY_STANDBY (1); the default is NORMAL_STANDBY (5)
+ * and, at any time from another process: SIGUSR1 unplugs the USB cable (every arm call fails with 1022, InitAPI
+ * with 1015), SIGUSR2 plugs it back in.
  * Build: gcc -shared -fPIC -o USBCommandLayerUbuntu.so fake_kinova_sdk.c -lm
  */
 #include <math.h>
+#include <signal.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -19,11 +29,15 @@
 #define ERROR_COMM_TIMEOUT 1022
 #define ERROR_API_NOT_INITIALIZED 2101
 #define ANGULAR_VELOCITY 8
-#define POSITION_MODE 1
+#define VELOCITY_MODE 2
+#define RETRACT_TYPE_READY_STANDBY 1
+#define RETRACT_TYPE_NORMAL_STANDBY 5
 #define FIFO_POINTS 2000
 #define POINT_DURATION 0.01
 #define MAX_RECORDS 20000
-#define FINGER_SPEED 6800.0f /* [ticks/s] */
+#define AXES 10                /* 7 actuators then 3 fingers in a FIFO entry */
+#define FINGER_TRAVEL 7000.0   /* [ticks] the fingers' mechanical range */
+#define REPORTED_VELOCITY_SCALE 0.5 /* GetAngularVelocity reports half the real speed */
 
 typedef struct { float Actuator1, Actuator2, Actuator3, Actuator4, Actuator5, Actuator6, Actuator7; } AngularInfo;
 typedef struct { float Finger1, Finger2, Finger3; } FingersPosition;
@@ -38,26 +52,42 @@ typedef struct { UserPosition Position; int LimitationsActive; int SynchroType; 
 typedef struct {
     char SerialNumber[20]; char Model[20]; int VersionMajor, VersionMinor, VersionRelease, DeviceType, DeviceID;
 } KinovaDevice;
-typedef struct { unsigned char flags[14]; } QuickStatus;
+typedef struct {
+    unsigned char Finger1Status, Finger2Status, Finger3Status, RetractType, RetractComplexity, ControlEnableStatus,
+        ControlActiveModule, ControlFrameType, CartesianFaultState, ForceControlStatus, CurrentLimitationStatus,
+        RobotType, RobotEdition, TorqueSensorsStatus;
+} QuickStatus;
 typedef struct { float values[15]; } SensorsInfo;
+
+static const double HOME[7] = {275.29, 167.58, 57.41, 240.83, 82.84, 75.82, 0.0}; /* [deg] Kinova's home */
 
 static struct {
     int initialised, control, active, inits;
-    double angles[7], velocity[7];      /* [deg], [deg/s] */
-    float fingers[3], finger_target[3]; /* [ticks] */
-    int fifo;                           /* queued points */
-    double fifo_velocity[FIFO_POINTS][7];
-    double last_update;                 /* [s] monotonic */
-    double moved_until;                 /* [s] end of the last motion played */
+    double axes[AXES], velocity[AXES]; /* [deg], [deg/s] actuators; [ticks], [ticks/s] fingers */
+    int fifo;                          /* queued points */
+    double head_played;                /* [s] of the first queued point already played */
+    double fifo_velocity[FIFO_POINTS][AXES];
+    double last_update;                /* [s] monotonic */
+    double moved_until;                /* [s] end of the last motion played */
     int max_fifo;
     int sends, get_devices_calls;
-    int fault_start1015, fault_nodevice, fault_comm1022, fault_reinitfail, comm_down;
+    int fault_init1015, fault_start1015, fault_nodevice, fault_comm1022, fault_reinitfail, retract_type, comm_down;
     char calls[8192];
     TrajectoryPoint records[MAX_RECORDS];
     double record_times[MAX_RECORDS];
     int nrecords;
     int parsed_env;
-} S = {.angles = {275.29, 167.58, 57.41, 240.83, 82.84, 75.82}};
+    FILE *log;
+} S = {.axes = {275.29, 167.58, 57.41, 240.83, 82.84, 75.82}, .retract_type = RETRACT_TYPE_NORMAL_STANDBY};
+
+static volatile sig_atomic_t unplugged; /* set by SIGUSR1, cleared by SIGUSR2 */
+
+static void on_signal(int signum) { unplugged = signum == SIGUSR1; }
+
+__attribute__((constructor)) static void install_cable_signals(void) {
+    signal(SIGUSR1, on_signal);
+    signal(SIGUSR2, on_signal);
+}
 
 static double now(void) {
     struct timespec t;
@@ -67,15 +97,18 @@ static double now(void) {
 
 static void log_call(const char *name) {
     if (strlen(S.calls) + strlen(name) + 2 < sizeof S.calls) { strcat(S.calls, name); strcat(S.calls, ","); }
+    if (S.log) { fprintf(S.log, "call %.6f %s\n", now(), name); fflush(S.log); }
 }
 
 int FakeKinova_SetFaults(const char *spec) {
     S.parsed_env = 1; /* faults set by the test replace those of the environment */
-    S.fault_start1015 = S.fault_nodevice = S.fault_comm1022 = S.fault_reinitfail = S.comm_down = 0;
+    S.fault_init1015 = S.fault_start1015 = S.fault_nodevice = S.fault_comm1022 = S.fault_reinitfail = S.comm_down = 0;
+    S.retract_type = RETRACT_TYPE_NORMAL_STANDBY;
     if (!spec) return 0;
-    const char *names[] = {"start1015=", "nodevice=", "comm1022=", "reinitfail="};
-    int *slots[] = {&S.fault_start1015, &S.fault_nodevice, &S.fault_comm1022, &S.fault_reinitfail};
-    for (int i = 0; i < 4; i++) {
+    const char *names[] = {"init1015=", "start1015=", "nodevice=", "comm1022=", "reinitfail=", "retract="};
+    int *slots[] = {&S.fault_init1015, &S.fault_start1015, &S.fault_nodevice, &S.fault_comm1022, &S.fault_reinitfail,
+                    &S.retract_type};
+    for (int i = 0; i < 6; i++) {
         const char *at = strstr(spec, names[i]);
         if (at) *slots[i] = atoi(at + strlen(names[i]));
     }
@@ -83,32 +116,38 @@ int FakeKinova_SetFaults(const char *spec) {
 }
 
 static void parse_env_once(void) {
-    if (!S.parsed_env) { S.parsed_env = 1; FakeKinova_SetFaults(getenv("FAKE_KINOVA_FAULTS")); }
+    if (S.parsed_env) return;
+    S.parsed_env = 1;
+    FakeKinova_SetFaults(getenv("FAKE_KINOVA_FAULTS"));
+    const char *path = getenv("FAKE_KINOVA_LOG");
+    if (path && *path) S.log = fopen(path, "a");
 }
 
-/* Play the FIFO forward to the present: each point moves the joints for 10 ms at its velocity. */
+/* Play the FIFO forward to the present: each point moves the joints (and fingers) for 10 ms at its velocity. */
 static void advance(void) {
     double t = now();
     if (S.last_update == 0.0) S.last_update = t;
     double elapsed = t - S.last_update;
     while (elapsed > 0.0 && S.fifo > 0) {
-        double dt = elapsed < POINT_DURATION ? elapsed : POINT_DURATION;
-        for (int j = 0; j < 7; j++) { S.velocity[j] = S.fifo_velocity[0][j]; S.angles[j] += S.velocity[j] * dt; }
-        S.moved_until = t - elapsed + dt;
-        elapsed -= POINT_DURATION;
-        S.fifo--;
-        memmove(S.fifo_velocity[0], S.fifo_velocity[1], sizeof(S.fifo_velocity[0]) * S.fifo);
+        double dt = fmin(elapsed, POINT_DURATION - S.head_played);
+        for (int j = 0; j < AXES; j++) { S.velocity[j] = S.fifo_velocity[0][j]; S.axes[j] += S.velocity[j] * dt; }
+        for (int f = 7; f < AXES; f++) S.axes[f] = fmin(fmax(S.axes[f], 0.0), FINGER_TRAVEL);
+        elapsed -= dt;
+        S.head_played += dt;
+        S.moved_until = t - elapsed;
+        if (S.head_played >= POINT_DURATION - 1e-9) { /* this point's 10 ms are played: the next one starts */
+            S.head_played = 0.0;
+            S.fifo--;
+            memmove(S.fifo_velocity[0], S.fifo_velocity[1], sizeof(S.fifo_velocity[0]) * S.fifo);
+        }
     }
     /* like the arm's encoder velocity: the FIFO running dry for less than a point is no stop yet */
     if (S.fifo == 0 && t - S.moved_until > POINT_DURATION) memset(S.velocity, 0, sizeof S.velocity);
-    for (int f = 0; f < 3; f++) {
-        float step = FINGER_SPEED * (float)(t - S.last_update), d = S.finger_target[f] - S.fingers[f];
-        S.fingers[f] += fabsf(d) < step ? d : (d > 0 ? step : -step);
-    }
     S.last_update = t;
 }
 
 static int arm_ready(void) {
+    if (unplugged) S.comm_down = 1;
     if (!S.initialised) return ERROR_API_NOT_INITIALIZED;
     if (S.comm_down) return ERROR_COMM_TIMEOUT;
     return NO_ERROR_KINOVA;
@@ -118,6 +157,8 @@ int InitAPI(void) {
     parse_env_once();
     log_call("InitAPI");
     S.inits++;
+    if (unplugged) return ERROR_NO_DEVICE_FOUND;
+    if (S.fault_init1015 > 0) { S.fault_init1015--; return ERROR_NO_DEVICE_FOUND; }
     if (S.comm_down && S.fault_reinitfail > 0) { S.fault_reinitfail--; return ERROR_NO_DEVICE_FOUND; }
     S.comm_down = 0;
     S.initialised = 1;
@@ -153,24 +194,55 @@ int StopControlAPI(void) { log_call("StopControlAPI"); S.control = 0; return arm
 int SetAngularControl(void) { log_call("SetAngularControl"); return arm_ready(); }
 int SetCartesianControl(void) { log_call("SetCartesianControl"); return arm_ready(); }
 int InitFingers(void) { log_call("InitFingers"); return arm_ready(); }
-int MoveHome(void) { log_call("MoveHome"); return arm_ready(); }
-int EraseAllTrajectories(void) { log_call("EraseAllTrajectories"); int r = arm_ready(); if (r == 1) S.fifo = 0; return r; }
+int MoveHome(void) {
+    log_call("MoveHome");
+    int r = arm_ready();
+    if (r != NO_ERROR_KINOVA) return r;
+    S.fifo = 0;
+    S.head_played = 0.0;
+    memcpy(S.axes, HOME, sizeof HOME);
+    S.retract_type = RETRACT_TYPE_READY_STANDBY;
+    return NO_ERROR_KINOVA;
+}
+int EraseAllTrajectories(void) {
+    log_call("EraseAllTrajectories");
+    int r = arm_ready();
+    if (r == NO_ERROR_KINOVA) { S.fifo = 0; S.head_played = 0.0; }
+    return r;
+}
 
 static int get_info(AngularPosition *out, int what) {
     int r = arm_ready();
     if (r != NO_ERROR_KINOVA) return r;
     advance();
-    float *a = &out->Actuators.Actuator1;
-    for (int j = 0; j < 7; j++) a[j] = (float)(what == 0 ? S.angles[j] : what == 1 ? S.velocity[j] : 0.5 * (j + 1));
-    out->Fingers.Finger1 = S.fingers[0]; out->Fingers.Finger2 = S.fingers[1]; out->Fingers.Finger3 = S.fingers[2];
+    float *a = &out->Actuators.Actuator1, *f = &out->Fingers.Finger1;
+    for (int j = 0; j < 7; j++)
+        a[j] = (float)(what == 0 ? S.axes[j] : what == 1 ? REPORTED_VELOCITY_SCALE * S.velocity[j] : 0.5 * (j + 1));
+    for (int j = 0; j < 3; j++) f[j] = what == 1 ? 0.0f : (float)S.axes[7 + j];
     return NO_ERROR_KINOVA;
 }
 int GetAngularPosition(AngularPosition *p) { return get_info(p, 0); }
 int GetAngularVelocity(AngularPosition *p) { return get_info(p, 1); }
 int GetAngularForce(AngularPosition *p) { return get_info(p, 2); }
 int GetAngularCurrent(AngularPosition *p) { return get_info(p, 2); }
-int GetQuickStatus(QuickStatus *q) { memset(q, 0, sizeof *q); return arm_ready(); }
+int GetQuickStatus(QuickStatus *q) {
+    log_call("GetQuickStatus");
+    memset(q, 0, sizeof *q);
+    int r = arm_ready();
+    if (r == NO_ERROR_KINOVA) { q->RetractType = (unsigned char)S.retract_type; q->RobotType = 3; }
+    return r;
+}
 int GetSensorsInfo(SensorsInfo *s) { memset(s, 0, sizeof *s); s->values[0] = 24.0f; return arm_ready(); }
+
+static void log_point(const TrajectoryPoint *p, double t) {
+    if (!S.log) return;
+    const float *a = &p->Position.Actuators.Actuator1, *f = &p->Position.Fingers.Finger1;
+    fprintf(S.log, "point %.6f %d %d", t, p->Position.Type, p->Position.HandMode);
+    for (int j = 0; j < 7; j++) fprintf(S.log, " %.6g", a[j]);
+    for (int j = 0; j < 3; j++) fprintf(S.log, " %.6g", f[j]);
+    fputc('\n', S.log);
+    fflush(S.log);
+}
 
 static int receive(TrajectoryPoint point) {
     S.sends++;
@@ -179,17 +251,17 @@ static int receive(TrajectoryPoint point) {
     if (r != NO_ERROR_KINOVA) return r;
     if (!S.control) return ERROR_API_NOT_INITIALIZED;
     advance();
-    if (S.nrecords < MAX_RECORDS) { S.records[S.nrecords] = point; S.record_times[S.nrecords++] = now(); }
+    double t = now();
+    if (S.nrecords < MAX_RECORDS) { S.records[S.nrecords] = point; S.record_times[S.nrecords++] = t; }
+    log_point(&point, t);
     if (point.Position.Type == ANGULAR_VELOCITY && S.fifo < FIFO_POINTS) {
-        float *v = &point.Position.Actuators.Actuator1;
+        float *v = &point.Position.Actuators.Actuator1, *fv = &point.Position.Fingers.Finger1;
         for (int j = 0; j < 7; j++) S.fifo_velocity[S.fifo][j] = v[j];
+        /* only VELOCITY_MODE moves the fingers in a velocity stream; other hand modes leave them still */
+        for (int j = 0; j < 3; j++)
+            S.fifo_velocity[S.fifo][7 + j] = point.Position.HandMode == VELOCITY_MODE ? fv[j] : 0.0;
         S.fifo++;
         if (S.fifo > S.max_fifo) S.max_fifo = S.fifo;
-    }
-    if (point.Position.HandMode == POSITION_MODE) {
-        S.finger_target[0] = point.Position.Fingers.Finger1;
-        S.finger_target[1] = point.Position.Fingers.Finger2;
-        S.finger_target[2] = point.Position.Fingers.Finger3;
     }
     return NO_ERROR_KINOVA;
 }
@@ -206,8 +278,10 @@ int FakeKinova_Record(int i, TrajectoryPoint *point, double *time) {
 const char *FakeKinova_Calls(void) { return S.calls; }
 int FakeKinova_SendCount(void) { return S.sends; }
 int FakeKinova_MaxFifo(void) { return S.max_fifo; }
-void FakeKinova_SetAngles(const double degrees[7]) { memcpy(S.angles, degrees, sizeof S.angles); }
-void FakeKinova_GetAngles(double degrees[7]) { advance(); memcpy(degrees, S.angles, sizeof S.angles); }
+void FakeKinova_SetAngles(const double degrees[7]) { memcpy(S.axes, degrees, 7 * sizeof(double)); }
+void FakeKinova_GetAngles(double degrees[7]) { advance(); memcpy(degrees, S.axes, 7 * sizeof(double)); }
+void FakeKinova_GetFingers(double ticks[3]) { advance(); memcpy(ticks, S.axes + 7, 3 * sizeof(double)); }
+void FakeKinova_SetFingers(const double ticks[3]) { memcpy(S.axes + 7, ticks, 3 * sizeof(double)); }
 int FakeKinova_SizeOf(const char *name) {
     const char *names[] = {"AngularInfo", "FingersPosition", "CartesianInfo", "AngularPosition", "UserPosition",
                            "Limitation", "TrajectoryPoint", "KinovaDevice", "QuickStatus", "SensorsInfo"};

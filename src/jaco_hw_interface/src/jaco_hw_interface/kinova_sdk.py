@@ -12,7 +12,16 @@ ERROR_NO_DEVICE_FOUND, ERROR_COMM_TIMEOUT, ERROR_API_NOT_INITIALIZED = 1015, 102
 # POSITION_TYPE
 ANGULAR_POSITION, CARTESIAN_VELOCITY, ANGULAR_VELOCITY = 2, 7, 8
 # HAND_MODE
-POSITION_MODE, VELOCITY_MODE = 1, 2
+HAND_NOMOVEMENT, POSITION_MODE, VELOCITY_MODE = 0, 1, 2
+# RETRACT_TYPE (QuickStatus.RetractType): where the arm is in its retract/ready cycle
+RETRACT_TYPES = {0: ("NORMAL_TO_READY", "moving to the ready position"), 1: ("READY_STANDBY", "at the ready position"),
+                 2: ("READY_TO_RETRACT", "retracting"), 3: ("RETRACT_STANDBY", "retracted"),
+                 4: ("RETRACT_TO_READY", "leaving the retracted position"),
+                 5: ("NORMAL_STANDBY", "initialised, anywhere in the workspace"),
+                 6: ("NOT_INITIALIZED", "not initialised")}
+READY_RETRACT_TYPES = (1, 5)  # the states from which the backend streams (not retracted, not moving on its own)
+# velocity from GetAngularVelocity is half the real speed (a firmware quirk; kinova-ros doubles it too)
+REPORTED_VELOCITY_SCALE = 0.5
 MAX_KINOVA_DEVICE = 20
 
 
@@ -82,6 +91,12 @@ _SIGNATURES = dict(
 def error_name(code: int) -> str:
     """``NAME (code)`` for a Kinova result code."""
     return f"{ERROR_NAMES.get(code, 'Kinova error')} ({code})"
+
+
+def retract_type_name(value: int) -> str:
+    """``NAME (value: meaning)`` for a QuickStatus.RetractType value."""
+    name, meaning = RETRACT_TYPES.get(value, ("unknown RetractType", "not in Kinova's RETRACT_TYPE"))
+    return f"{name} ({value}: {meaning})"
 
 
 class KinovaError(HardwareError):

@@ -1,13 +1,14 @@
-"""The fixed camera -> robot base transform and the motion scale that map palm motion onto tool motion.
+"""The camera -> robot base transform and the motion scale that map palm motion onto tool motion.
 
-Default pose (config/regulator.yaml): the camera stands at the robot and faces the user, who faces the robot's
-front (+x of the base). The optical frame (x right, y down, z forward) then has z = +x_base, x = -y_base and
-y = -z_base, i.e. rpy = (-pi/2, 0, -pi/2). The user's right is +y_base, which the camera sees as -x: a hand moving
-to the user's right moves the tool to the user's right (+y_base); hand up (-y optical) moves the tool up."""
+The transform is data: the regulator node looks it up in tf (base -> the observation's frame) and hands it over,
+so any camera whose driver publishes its frames works. For the default mount (config/camera_mount.yaml) the
+camera faces the user, who faces the robot's front (+x of the base): the optical frame (x right, y down,
+z forward) then has z = +x_base, x = -y_base and y = -z_base. The user's right is +y_base, which the camera sees
+as -x: a hand moving to the user's right moves the tool to the user's right (+y_base); hand up (-y optical) moves
+the tool up."""
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.spatial.transform import Rotation
 
 
 @dataclass(frozen=True)
@@ -19,11 +20,10 @@ class CameraMapping:
     scale: float
 
     @staticmethod
-    def from_xyz_rpy(xyz, rpy, scale: float) -> "CameraMapping":
-        """From the camera origin ``xyz`` [m] and fixed-axis roll, pitch, yaw ``rpy`` [rad] in the base frame
-        (R = Rz(yaw)·Ry(pitch)·Rx(roll), as in URDF and tf)."""
-        rotation = Rotation.from_euler("xyz", np.asarray(rpy, float)).as_matrix()
-        return CameraMapping(rotation, np.asarray(xyz, float), float(scale))
+    def from_pose(pose: np.ndarray, scale: float) -> "CameraMapping":
+        """From the camera's optical frame pose in the base frame (4x4, e.g. from a tf lookup)."""
+        pose = np.asarray(pose, float)
+        return CameraMapping(pose[:3, :3].copy(), pose[:3, 3].copy(), float(scale))
 
     def point(self, p_camera: np.ndarray) -> np.ndarray:
         """A point [m] of the optical frame in the base frame (unscaled)."""
@@ -36,7 +36,3 @@ class CameraMapping:
     def rotation_change(self, r_camera: np.ndarray) -> np.ndarray:
         """A rotation change (3x3) expressed in the optical frame, expressed in the base frame."""
         return self.rotation @ r_camera @ self.rotation.T
-
-    def quaternion(self) -> np.ndarray:
-        """The rotation as a quaternion (x, y, z, w), for the static tf."""
-        return Rotation.from_matrix(self.rotation).as_quat()

@@ -49,7 +49,8 @@ class Regulator:
         self.chain, self.config = chain, config
         self.period = 1.0 / config.rate_hz
         self.position_only = chain.dof < FULL_TASK_DOF
-        self.mapping = CameraMapping.from_xyz_rpy(config.camera_xyz, config.camera_rpy, config.motion_scale)
+        self.mapping: Optional[CameraMapping] = None  # set by set_camera_pose (the node's tf lookup)
+        self._camera_problem = "no camera pose yet"
         self.velocity_limits = np.asarray(chain.velocity_limits, float) * config.joint_velocity_fraction
         self.ik_settings = config.ik_settings()
         self.controller = make_controller(config.controller, config.p_gain, config.pi_k_i, config.pi_k_p)
@@ -78,6 +79,12 @@ class Regulator:
         self.palm_filter.reset()
         self.orientation_filter.reset()
         self.hysteresis.reset()
+
+    def set_camera_pose(self, pose: Optional[np.ndarray], problem: str = "") -> None:
+        """The camera's optical frame in the robot base frame (4x4, translation [m]), or None and why it is
+        unknown: then a present hand is not followed and the arm stops."""
+        self.mapping = None if pose is None else CameraMapping.from_pose(pose, self.config.motion_scale)
+        self._camera_problem = problem or "camera pose unknown"
 
     # ------------------------------------------------------------------ step
     def step(self, q: Optional[np.ndarray], hand: Optional[HandObservation], now: float) -> RegulatorOutput:
@@ -141,6 +148,9 @@ class Regulator:
             self._forget_hand()
             return None, (absent_state, "no hand in view" if not hand.present else
                           f"hand confidence {hand.confidence:.2f} below {self.config.min_confidence:.2f}")
+        if self.mapping is None:
+            self._forget_hand()
+            return None, (TeleopState.ERROR, self._camera_problem)
         if hand.stamp != self._last_stamp:
             self._last_stamp = hand.stamp
             self._palm = self.palm_filter(hand.position, hand.stamp)

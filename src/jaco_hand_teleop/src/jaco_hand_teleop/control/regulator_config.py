@@ -1,6 +1,5 @@
 """Every parameter of the regulator node, declared once (defaults, units, ranges); values in config/regulator.yaml."""
 from dataclasses import dataclass
-from typing import Tuple
 
 from jaco_hand_teleop.config_loading import param
 from jaco_hand_teleop.control.controllers import CONTROLLER_CHOICES
@@ -26,10 +25,7 @@ class RegulatorConfig:
     pi_k_i: float = param(-0.2154, unit="per step", low=-1.0, high=1.0)
     pi_k_p: float = param(0.3197, unit="per step", low=0.0, high=1.0, low_open=True)
     track_orientation: bool = param(False)
-    # camera -> robot base
-    camera_frame: str = param("camera_depth_optical_frame")
-    camera_xyz: Tuple[float, ...] = param((0.0, 0.0, 0.4), unit="m", length=3, low=-10.0, high=10.0)
-    camera_rpy: Tuple[float, ...] = param((-1.5707963, 0.0, -1.5707963), unit="rad", length=3, low=-6.3, high=6.3)
+    # camera -> robot base: looked up in tf (base_link -> the observation's frame) by the node
     motion_scale: float = param(0.5, unit="1", low=0.0, high=5.0, low_open=True)
     # hand input
     hand_timeout: float = param(0.1, unit="s", low=0.0, high=2.0, low_open=True)
