@@ -1,14 +1,14 @@
 #!/usr/bin/env python3
-"""rostest node for hw_kinova_link_fault.test and hw_kinova_sigint_in_fault.test: the hw_interface node on the fake
-Kinova SDK (the wrapper hw_kinova_fake_sdk.py leaves the fake's call/point log, the node's stderr and its exit
-status beside ~sdk_log). Phases, each measured and printed:
+"""rostest node for hw_kinova_link_fault.test, hw_kinova_sigint_in_fault.test and hw_kinova_sigint_at_start.test:
+the hw_interface node on the fake Kinova SDK (the wrapper hw_kinova_fake_sdk.py leaves the fake's call/point log,
+the node's stderr and its exit status beside ~sdk_log). Phases, each measured and printed:
 - link fault: SIGUSR1 unplugs the fake's USB cable while joint 1 streams: /joint_states must stop within
   STATE_STOP_BOUND and stay silent; SIGUSR2 plugs it back: they must resume within the reconnect interval plus a
   margin, at the position they stopped at; after /hw_interface/resume joint 1 follows commands again
   (~scenario "stream_then_sigint" only);
-- SIGINT: while streaming (or with the cable out, ~scenario "sigint_in_fault") the node gets SIGINT: the fake must
-  receive an all-zero point within ZERO_POINT_BOUND of the signal (when the link is up), then the close sequence;
-  the node exits with 0 and no traceback."""
+- SIGINT while streaming (or with the cable out: ~scenario "sigint_in_fault", or during a start that finds no arm:
+  "sigint_during_start"): the fake must receive an all-zero point within ZERO_POINT_BOUND of the signal (when the
+  link is up), then the close sequence; the node exits with 0 and no traceback."""
 import os
 import signal
 import sys
@@ -60,15 +60,26 @@ class HwKinovaFaults(unittest.TestCase):
         rospy.Subscriber("/joint_states", JointState, self.on_state, queue_size=200, tcp_nodelay=True)
         self.pub = rospy.Publisher("/joint_group_velocity_controller/command", Float64MultiArray, queue_size=1)
         deadline = time.time() + 30.0
+        if self.scenario == "sigint_during_start":  # it never streams: wait for it to register
+            self.pid = self._wait_for_pid(deadline)
+            return
         while not self.states and time.time() < deadline and not rospy.is_shutdown():
             time.sleep(0.05)
         self.assertTrue(self.states, "no /joint_states within 30 s")
         while self.pub.get_num_connections() == 0 and time.time() < deadline:
             time.sleep(0.05)
-        uri = rosgraph.Master(rospy.get_name()).lookupNode("/hw_interface")
-        self.pid = xmlrpc.client.ServerProxy(uri).getPid(rospy.get_name())[2]
-        self.streamer = threading.Thread(target=self._stream, daemon=True)
-        self.streamer.start()
+        self.pid = self._wait_for_pid(deadline)
+        threading.Thread(target=self._stream, daemon=True).start()
+
+    def _wait_for_pid(self, deadline):
+        master = rosgraph.Master(rospy.get_name())
+        while time.time() < deadline:
+            try:
+                uri = master.lookupNode("/hw_interface")
+                return xmlrpc.client.ServerProxy(uri).getPid(rospy.get_name())[2]
+            except rosgraph.MasterError:
+                time.sleep(0.05)
+        self.fail("hw_interface did not register within 30 s")
 
     def tearDown(self):
         self.streaming = False
@@ -117,7 +128,7 @@ class HwKinovaFaults(unittest.TestCase):
             errors = stderr.read()
         calls, points = read_sdk_log(self.log)
         closing = [name for t, name in calls if t > sent]
-        print(f"[hw_kinova_faults] SIGINT ({'link up' if link_up else 'link down'}): exit status {exit_status}, "
+        print(f"[hw_kinova_faults] SIGINT ({self.scenario}): exit status {exit_status}, "
               f"SDK calls after it {closing}")
         self.assertEqual(exit_status, 0)
         self.assertNotIn("Traceback", errors)
@@ -135,6 +146,11 @@ class HwKinovaFaults(unittest.TestCase):
         self.assertGreater(later[0][0], 0.0)
 
     def test_link_fault_and_sigint(self):
+        if self.scenario == "sigint_during_start":
+            time.sleep(1.0)  # inside the paced retries of a start that finds no arm
+            self._sigint(link_up=False)
+            self.assertFalse(read_sdk_log(self.log)[1], "points were sent")
+            return
         unplugged = self._unplug()
         if self.scenario == "sigint_in_fault":
             self._sigint(link_up=False)
