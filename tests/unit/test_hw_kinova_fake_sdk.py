@@ -200,8 +200,9 @@ def test_reported_velocity_is_the_true_speed_although_the_sdk_reports_half(sdk):
     angles = np.radians(np.array([s[1] for s in late]))
     slope = np.polyfit(stamps, angles, 1)[0]  # the fake's real joint speed by finite differences [rad/s]
     reported = np.median(np.array([s[2] for s in late]), axis=0)
-    assert slope[[0, 4]] == pytest.approx([0.2, -0.3], rel=0.05)
-    assert reported == pytest.approx(slope, abs=0.01)
+    assert slope[[0, 4]] == pytest.approx([0.2, -0.3], rel=0.15)  # less when late cycles let the FIFO run dry
+    assert reported[[0, 4]] == pytest.approx(slope[[0, 4]], rel=0.1)  # half the speed would be 50 % off
+    assert reported[[1, 2, 3, 5]] == pytest.approx([0.0] * 4, abs=1e-6)
 def test_when_commands_stop_the_stream_goes_to_zero_and_the_arm_stops(sdk):
     loop = _loop(_backend(sdk))
     t = _stream(loop, 0.3, [0.2, 0, 0, 0, 0, 0])
