@@ -1,11 +1,10 @@
 #!/usr/bin/env python3
 """IK success rate and time on the same random reachable targets for three solvers, side by side:
 the regulator's velocity IK as an iterative solver (jaco_hand_teleop.control.iterative_ik, default regulator
-settings, and with the singularity slow-down off), PyKDL's ChainIkSolverPos_NR_JL, and pybullet's
+settings), PyKDL's ChainIkSolverPos_NR_JL, and pybullet's
 calculateInverseKinematics. Targets: FK of random in-limit joint vectors; each solver starts from the same other
 random in-limit vector (pybullet: see pybullet_ik). Success: our FK of the answer within 1 mm and 0.01 rad of
 the target, answer within the joint limits. Usage: bench_ik.py [N=1000] [variant=j2n6s300]"""
-import dataclasses
 import sys
 import time
 
@@ -118,8 +117,6 @@ def main(argv) -> int:
     cases = [(chain.fk(random_configuration(chain, rng)), random_configuration(chain, rng)) for _ in range(n)]
     settings = load_config(RegulatorConfig, {}).ik_settings()
     solvers = [("ours (regulator settings)", ours(chain, settings)),
-               ("ours (no singularity stop)", ours(chain, dataclasses.replace(settings, singular_slow=1e-12,
-                                                                               singular_stop=0.0))),
                ("PyKDL ChainIkSolverPos_NR_JL", kdl_nr_jl(chain)),
                ("pybullet IK, limits, 1 call", pybullet_ik(chain, path, with_limits=True, calls=1)),
                ("pybullet IK, no limits, <= 20 calls", pybullet_ik(chain, path, with_limits=False, calls=20))]

@@ -44,13 +44,14 @@ regulator:
   tool_angular_speed_cap: 1.0    # [rad/s] tool angular speed
   joint_acceleration_limit: 2.0  # [rad/s^2] per joint; also the deceleration of every stop
   joint_velocity_fraction: 1.0   # [0..1] of the URDF velocity limits
-  joint_limit_margin: 0.05       # [rad] motion outwards stops this far from a joint limit
-  # --- velocity IK (damped least squares)
+  joint_limit_margin: 0.05       # [rad] no joint comes closer than this to a limit; on top, a joint moving outwards
+                                 # keeps the room it needs to stop at joint_acceleration_limit (grows with speed)
+  # --- velocity IK (singular-value-filtered least squares, one SVD per step)
   orientation_length: 0.2        # [m] a rad/s of tool rotation weighs like this many m/s
-  ik_regularization: 0.001       # [m/s] always-on damping
-  damping_max: 0.05              # [m/s] damping when moving towards a singularity at singular_stop
-  singular_slow: 0.025           # [0..1] inverse condition number where motion towards a singularity slows
-  singular_stop: 0.005           # [0..1] ... and where it stops
+  singular_band: 0.02            # [0..1] a task direction whose singular value is below this fraction of the
+                                 # largest is damped (status SINGULARITY when that loses a noticeable part)
+  damping_max: 0.01              # [0..1] damping at a zero singular value, as a fraction of the largest; it rises
+                                 # smoothly from 0 at the band edge (no stop: the arm can always move on or away)
   null_space_gain: 0.3           # [rad/s] joint centring speed for redundant arms
   # --- outputs
   status_rate_hz: 2.0            # [Hz] status is published on every change and at least at this rate

@@ -1,5 +1,8 @@
-"""Arm models and the default IK settings shared by the regulator's unit tests: the Jaco2, a 3-DOF test arm and a 7-DOF arm (KUKA iiwa)."""
+"""Arm models and the default IK settings shared by the regulator's unit tests and benches: the Jaco2, a 3-DOF
+test arm, and arms nobody here wrote (pybullet_data's KUKA iiwa, Franka Panda, xArm6, a Panda cut after joint 5,
+the planar pendulum5), plus the Jaco with fast joints (URDF velocity limits 3-10 rad/s)."""
 import os
+import re
 
 import numpy as np
 import pybullet_data
@@ -12,7 +15,9 @@ from jaco_hand_teleop.kinematic_chain import KinematicChain
 JACO_HOME = np.array([4.8047, 2.9248, 1.0020, 4.2032, 1.4458, 1.3233])  # Kinova's home [rad]
 ARM_3DOF_URDF = os.path.join(os.path.dirname(os.path.abspath(__file__)), "data", "arm_3dof.urdf")
 IK_SETTINGS = load_config(RegulatorConfig, {}).ik_settings()   # the regulator's default velocity-IK tuning
-IIWA_URDF = os.path.join(pybullet_data.getDataPath(), "kuka_iiwa", "model.urdf")
+DATA = pybullet_data.getDataPath()
+IIWA_URDF = os.path.join(DATA, "kuka_iiwa", "model.urdf")
+FAST_JACO_SPEEDS = (10.0, 8.0, 6.0, 5.0, 4.0, 3.0)   # [rad/s] joints 1-6 of the fast Jaco
 
 
 def jaco_chain() -> KinematicChain:
@@ -25,3 +30,27 @@ def arm_3dof_chain() -> KinematicChain:
 
 def arm_7dof_chain() -> KinematicChain:
     return KinematicChain.from_urdf_file(IIWA_URDF, "lbr_iiwa_link_0", "lbr_iiwa_link_7")
+
+
+def fast_jaco_chain() -> KinematicChain:
+    """The Jaco2 with its arm joints' URDF velocity limits replaced by FAST_JACO_SPEEDS."""
+    with open(urdf_path("j2n6s300")) as f:
+        text = f.read()
+    for joint, speed in enumerate(FAST_JACO_SPEEDS, start=1):
+        text = re.sub(rf'(<joint name="j2n6s300_joint_{joint}".*?velocity=")[^"]*', rf"\g<1>{speed}", text,
+                      count=1, flags=re.S)
+    return KinematicChain.from_urdf_string(text, BASE_LINK, TIP_LINK)
+
+
+FAST_ARMS = {   # name -> chain factory: arms for the guarantee tests and bench_regulator_paths.py
+    "jaco": jaco_chain,
+    "jaco_fast_joints": fast_jaco_chain,
+    "iiwa": arm_7dof_chain,
+    "panda": lambda: KinematicChain.from_urdf_file(os.path.join(DATA, "franka_panda", "panda.urdf"),
+                                                   "panda_link0", "panda_link8"),
+    "panda_5dof": lambda: KinematicChain.from_urdf_file(os.path.join(DATA, "franka_panda", "panda.urdf"),
+                                                        "panda_link0", "panda_link5"),
+    "xarm6": lambda: KinematicChain.from_urdf_file(os.path.join(DATA, "xarm", "xarm6_robot.urdf"),
+                                                   "link_base", "link6"),
+    "pendulum5": lambda: KinematicChain.from_urdf_file(os.path.join(DATA, "pendulum5.urdf"), "world", "link4"),
+}

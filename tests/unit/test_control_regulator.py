@@ -216,5 +216,5 @@ def test_config_file_loads_and_bad_values_name_the_key():
     assert load_config(RegulatorConfig, values, section="regulator") == load_config(RegulatorConfig, {})
     with pytest.raises(ConfigError, match=r"regulator\.tool_speed_cap.*0\.25"):
         load_config(RegulatorConfig, {"tool_speed_cap": 0.4}, section="regulator")
-    with pytest.raises(ConfigError, match="singular_stop"):
-        load_config(RegulatorConfig, {"singular_stop": 0.05}, section="regulator")
+    with pytest.raises(ConfigError, match="singular_band"):
+        load_config(RegulatorConfig, {"singular_band": 0.0}, section="regulator")

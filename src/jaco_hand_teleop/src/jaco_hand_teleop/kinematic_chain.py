@@ -61,6 +61,7 @@ class KinematicChain:
         self._q = PyKDL.JntArray(self.dof)
         self._frame = PyKDL.Frame()
         self._jac = PyKDL.Jacobian(self.dof)
+        self._jac_indices = [(r, c) for r in range(6) for c in range(self.dof)]
 
     @classmethod
     def from_urdf_string(cls, xml_text: str, base_link: str, tip_link: str) -> "KinematicChain":
@@ -79,27 +80,37 @@ class KinematicChain:
         q = np.asarray(q, dtype=float).ravel()
         if q.shape != (self.dof,):
             raise ValueError(f"expected {self.dof} joint values ({', '.join(self.joint_names)}), got {q.shape[0]}")
-        for i, value in enumerate(q):
-            self._q[i] = value
+        joints = self._q
+        for i, value in enumerate(q.tolist()):
+            joints[i] = value
+
+    def _pose(self) -> np.ndarray:
+        """The tip pose of the loaded joint values as a 4x4 numpy array (read straight out of KDL's frame)."""
+        self._fk_solver.JntToCart(self._q, self._frame)
+        m, p = self._frame.M, self._frame.p
+        return np.array([[m[0, 0], m[0, 1], m[0, 2], p[0]], [m[1, 0], m[1, 1], m[1, 2], p[1]],
+                         [m[2, 0], m[2, 1], m[2, 2], p[2]], [0.0, 0.0, 0.0, 1.0]])
+
+    def _jacobian(self) -> np.ndarray:
+        """The Jacobian of the loaded joint values as a 6 x dof numpy array."""
+        self._jac_solver.JntToJac(self._q, self._jac)
+        jac = self._jac
+        return np.array([jac[index] for index in self._jac_indices]).reshape(6, self.dof)
 
     def fk(self, q) -> np.ndarray:
         """4x4 pose of the tip frame in the base frame at joint values ``q`` [rad | m]."""
         self._load(q)
-        self._fk_solver.JntToCart(self._q, self._frame)
-        f = self._frame
-        out = np.eye(4)
-        for r in range(3):
-            for c in range(3):
-                out[r, c] = f.M[r, c]
-            out[r, 3] = f.p[r]
-        return out
+        return self._pose()
 
     def jacobian(self, q) -> np.ndarray:
         """6 x dof geometric Jacobian at ``q``: tip twist (v [m/s], w [rad/s]) in the base frame per joint rate."""
         self._load(q)
-        self._jac_solver.JntToJac(self._q, self._jac)
-        jac = self._jac
-        return np.array([[jac[r, c] for c in range(self.dof)] for r in range(6)])
+        return self._jacobian()
+
+    def pose_and_jacobian(self, q) -> Tuple[np.ndarray, np.ndarray]:
+        """(:meth:`fk`, :meth:`jacobian`) at ``q``, loading the joint values once."""
+        self._load(q)
+        return self._pose(), self._jacobian()
 
     def within_limits(self, q, margin: float = 0.0) -> bool:
         """True when every joint of ``q`` lies inside its limits shrunk by ``margin`` [rad | m]."""

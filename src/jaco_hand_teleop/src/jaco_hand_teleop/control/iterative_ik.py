@@ -49,6 +49,8 @@ def solve_pose_iteratively(chain, target: np.ndarray, q0: np.ndarray, settings: 
         if steps == max_steps or stalled:
             return IterativeIkResult(q, False, steps, position_error, orientation_error)
         twist = error[:3] if position_only else error
-        step = solve_velocity_ik(chain.jacobian, q, twist, chain.lower, chain.upper, step_limits, settings)
+        lowest, highest = np.clip(chain.lower - q, -step_limits, 0.0), np.clip(chain.upper - q, 0.0, step_limits)
+        step = solve_velocity_ik(chain.jacobian(q), q, twist, chain.lower, chain.upper, lowest, highest, step_limits,
+                                 settings)
         q = np.clip(q + step.joint_velocity, chain.lower, chain.upper)
         steps += 1

@@ -14,17 +14,19 @@ from jaco_hand_teleop.control.camera_mapping import CameraMapping
 from jaco_hand_teleop.control.controllers import make_controller
 from jaco_hand_teleop.control.engage_state_machine import EngagePhase, EngageStateMachine
 from jaco_hand_teleop.control.joystick_speed_law import joystick_velocity
-from jaco_hand_teleop.control.motion_limits import cap_speed, limit_acceleration
+from jaco_hand_teleop.control.motion_limits import cap_speed, limit_acceleration, limit_command, stopping_bounds
 from jaco_hand_teleop.control.one_euro_filter import OneEuroFilter
 from jaco_hand_teleop.control.open_close_hysteresis import OpenCloseHysteresis
 from jaco_hand_teleop.control.orientation_smoother import OrientationSmoother
 from jaco_hand_teleop.control.pose_error import pose_error
 from jaco_hand_teleop.control.regulator_config import RegulatorConfig
 from jaco_hand_teleop.control.teleop_status import TeleopState
-from jaco_hand_teleop.control.velocity_ik import inverse_condition, solve_velocity_ik, task_jacobian
+from jaco_hand_teleop.control.velocity_ik import (decompose, manipulability, solve_velocity_ik, task_jacobian,
+                                                  task_rank)
 from jaco_hand_teleop.hand_observation import HandObservation
 
 FULL_TASK_DOF = 6
+NOTICEABLY_DAMPED = 0.9   # [1] status SINGULARITY when the damping keeps less than this part of the motion
 
 
 @dataclass(frozen=True)
@@ -35,7 +37,7 @@ class RegulatorOutput:
     gripper: Optional[float]                    # [0 open .. 1 closed], None = no command yet
     state: TeleopState
     message: str
-    manipulability: float                       # [0..1] inverse condition number of the task Jacobian
+    manipulability: float                       # [0..1] smallest over largest in-rank singular value of the task
     tool_pose: Optional[np.ndarray] = None      # current tool pose
     target_pose: Optional[np.ndarray] = None    # tracking target (tracking mode, engaged)
     palm: Optional[np.ndarray] = None           # filtered palm [m, camera frame]
@@ -53,6 +55,8 @@ class Regulator:
         self._camera_problem = "no camera pose yet"
         self.velocity_limits = np.asarray(chain.velocity_limits, float) * config.joint_velocity_fraction
         self.ik_settings = config.ik_settings()
+        self.task_rank = task_rank(chain, self.position_only, config.orientation_length)
+        self._svd = None   # this step's decomposition of the task Jacobian (velocity_ik.decompose)
         self.controller = make_controller(config.controller, config.p_gain, config.pi_k_i, config.pi_k_p)
         self.palm_filter = OneEuroFilter(config.filter_min_cutoff, config.filter_beta, config.filter_d_cutoff)
         self.orientation_filter = OrientationSmoother(config.orientation_filter_min_cutoff,
@@ -99,10 +103,9 @@ class Regulator:
         q = np.asarray(q, float).ravel()
         if q.shape != (self.chain.dof,) or not np.all(np.isfinite(q)):
             return self._stop(TeleopState.ERROR, f"unusable joint state (need {self.chain.dof} finite values)", dt)
-        tool = self.chain.fk(q)
-        jac = self.chain.jacobian(q)
-        self.manipulability = inverse_condition(task_jacobian(jac, self.position_only,
-                                                              self.ik_settings.orientation_length))
+        tool, jac = self.chain.pose_and_jacobian(q)
+        self._svd = decompose(task_jacobian(jac, self.position_only, self.ik_settings.orientation_length))
+        self.manipulability = manipulability(self._svd[1], self.task_rank)
         palm, problem = self._read_hand(hand, now)
         if problem is not None:
             self.engage.update(None, now)
@@ -204,7 +207,9 @@ class Regulator:
 
     def _move(self, q: np.ndarray, jac: np.ndarray, twist: np.ndarray, dt: float, tool: np.ndarray,
               target: Optional[np.ndarray]) -> RegulatorOutput:
-        """Limit the twist, solve the velocity IK, limit acceleration; status from what limited the motion."""
+        """Cap the twist, solve the velocity IK within the joint bounds, then make the command that is sent
+        satisfy every limit (acceleration, joint speed, stopping distance to the joint limits, tool speed caps);
+        status from what limited the motion."""
         cfg = self.config
         linear, linear_scale = cap_speed(twist[:3], cfg.tool_speed_cap)
         scale = linear_scale
@@ -214,16 +219,22 @@ class Regulator:
             twist = twist * scale  # one factor for both parts: the direction is kept
         else:
             twist = linear
-        ik = solve_velocity_ik(self.chain.jacobian, q, twist, self.chain.lower, self.chain.upper,
-                               self.velocity_limits, self.ik_settings, jac)
-        self.controller.saturated(scale * ik.singularity_scale * ik.velocity_scale)
-        self.command = limit_acceleration(ik.joint_velocity, self.command, cfg.joint_acceleration_limit, dt)
+        chain, accel = self.chain, cfg.joint_acceleration_limit
+        lowest, highest = stopping_bounds(q, chain.lower, chain.upper, cfg.joint_limit_margin, accel, self.period)
+        ik = solve_velocity_ik(jac, q, twist, chain.lower, chain.upper, lowest, highest, self.velocity_limits,
+                               self.ik_settings, self.task_rank, self._svd)
+        self.command, cap_scale = limit_command(ik.joint_velocity, self.command,
+                                                np.maximum(lowest, -self.velocity_limits),
+                                                np.minimum(highest, self.velocity_limits), accel, dt, jac[:3],
+                                                cfg.tool_speed_cap, jac[3:], cfg.tool_angular_speed_cap)
+        self.controller.saturated(scale * ik.followed * ik.velocity_scale * cap_scale)
         mode_state = TeleopState.TRACKING if cfg.mode == "tracking" else TeleopState.JOYSTICK
-        if ik.singularity_scale < 1.0:
-            state, message = TeleopState.SINGULARITY, f"slowing near a singularity (speed x{ik.singularity_scale:.2f})"
+        if ik.followed < NOTICEABLY_DAMPED:
+            state, message = TeleopState.SINGULARITY, f"damped near a singularity ({100 * ik.followed:.0f} % of " \
+                                                      "the motion followed)"
         elif ik.blocked_joints:
-            names = ", ".join(self.chain.joint_names[i] for i in ik.blocked_joints)
-            state, message = TeleopState.JOINT_LIMIT, f"stopped at the limit margin: {names}"
+            names = ", ".join(chain.joint_names[i] for i in ik.blocked_joints)
+            state, message = TeleopState.JOINT_LIMIT, f"held at the limit margin: {names}"
         else:
             state, message = mode_state, cfg.mode
         return self._output(state, message, tool, target)

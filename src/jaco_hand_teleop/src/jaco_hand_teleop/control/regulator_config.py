@@ -57,26 +57,14 @@ class RegulatorConfig:
     joint_limit_margin: float = param(0.05, unit="rad", low=0.0, high=0.5)
     # velocity IK
     orientation_length: float = param(0.2, unit="m", low=0.0, high=2.0, low_open=True)
-    ik_regularization: float = param(1e-3, unit="m/s", low=0.0, high=1.0)
-    damping_max: float = param(0.05, unit="m/s", low=0.0, high=1.0)
-    singular_slow: float = param(0.025, unit="1", low=0.0, high=1.0, low_open=True)
-    singular_stop: float = param(0.005, unit="1", low=0.0, high=1.0)
+    singular_band: float = param(0.02, unit="1", low=0.0, high=1.0, low_open=True)
+    damping_max: float = param(0.01, unit="1", low=0.0, high=1.0, low_open=True)
     null_space_gain: float = param(0.3, unit="rad/s", low=0.0, high=5.0)
     # outputs
     status_rate_hz: float = param(2.0, unit="Hz", low=0.1, high=100.0)
     marker_rate_hz: float = param(10.0, unit="Hz", low=0.0, high=100.0)
 
-    def __post_init__(self):
-        if self.singular_stop >= self.singular_slow:
-            raise ValueError(f"singular_stop ({self.singular_stop}) must be below singular_slow "
-                             f"({self.singular_slow})")
-        if self.damping_max < self.ik_regularization:
-            raise ValueError(f"damping_max ({self.damping_max}) must be at least ik_regularization "
-                             f"({self.ik_regularization})")
-
     def ik_settings(self) -> VelocityIkSettings:
         """The velocity-IK part of this config."""
-        return VelocityIkSettings(orientation_length=self.orientation_length, regularization=self.ik_regularization,
-                                  damping_max=self.damping_max, singular_slow=self.singular_slow,
-                                  singular_stop=self.singular_stop, joint_limit_margin=self.joint_limit_margin,
-                                  null_space_gain=self.null_space_gain)
+        return VelocityIkSettings(orientation_length=self.orientation_length, singular_band=self.singular_band,
+                                  damping_max=self.damping_max, null_space_gain=self.null_space_gain)

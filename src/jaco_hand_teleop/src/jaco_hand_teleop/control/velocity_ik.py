@@ -1,22 +1,28 @@
-"""Velocity inverse kinematics: damped least squares on the chain Jacobian, safe near singularities and limits.
+"""Velocity inverse kinematics: singular-value-filtered least squares on the chain Jacobian, one SVD per solve.
 
 - Task: the 6-D twist for arms with >= 6 joints, the 3-D linear velocity (position only) for 3-5 joints. Angular
-  rows are weighted by ``orientation_length`` [m] so that the condition number compares like with like.
-- Singularities: ``manipulability`` is the inverse condition number of the task Jacobian [0..1]. Below
-  ``singular_slow`` a one-step probe tells whether the solution moves *towards* the singularity (the measure
-  falls); only then the damping rises to ``damping_max`` and the speed is scaled down linearly to zero at
-  ``singular_stop``. Moving away is never slowed (only the tiny always-on ``regularization`` applies).
-- Joint limits: a joint within ``joint_limit_margin`` [rad] of a limit whose velocity points outwards is locked
-  and the task is re-solved with the other joints (motion inwards stays free).
-- Redundant arms (more joints than task rows): the null space moves joints towards the middle of their range.
+  rows are weighted by ``orientation_length`` [m] so that singular values compare like with like.
+- Rank: only the task's actual rank counts (a planar chain's position task has rank 2 everywhere). Singular values
+  below ``RANK_TOLERANCE`` of the largest are structural zeros: those task directions are unreachable and dropped.
+- Singularities: ``manipulability`` is the smallest in-rank singular value over the largest [0..1]. Each
+  direction whose relative singular value r falls below ``singular_band`` is damped, with a damping that rises
+  smoothly from 0 at the band edge to ``damping_max`` (relative to the largest singular value) at r = 0: the
+  well-conditioned directions are followed exactly, the weak one less, and there is never a stop, so the arm can
+  always move on or away.
+- Joint position bounds (from :func:`motion_limits.stopping_bounds`): a joint whose solution exceeds its bound is
+  held at the bound and the task is re-solved with the other joints (the only case with a second SVD).
+- Redundant arms (more joints than the task's rank): the null space moves joints towards the middle of their range.
 - Joint velocity limits: the whole vector is scaled, so the direction is kept.
 """
 from dataclasses import dataclass
-from typing import Callable, Optional, Tuple
+from typing import Optional, Tuple
 
 import numpy as np
 
-from jaco_hand_teleop.control.motion_limits import outward_at_margin, scale_to_velocity_limits
+from jaco_hand_teleop.control.motion_limits import scale_to_velocity_limits
+
+RANK_TOLERANCE = 1e-6     # [1] relative singular value below which a task direction is structurally unreachable
+BOUND_TOLERANCE = 1e-12   # [rad/s] a solution this far over a position bound does not count as over it
 
 
 @dataclass(frozen=True)
@@ -24,13 +30,9 @@ class VelocityIkSettings:
     """Tuning of :func:`solve_velocity_ik`; values come from RegulatorConfig.ik_settings() (declared there once)."""
 
     orientation_length: float         # [m] a rad/s of tool rotation weighs as much as this many m/s
-    regularization: float             # [m/s] always-on damping that keeps the solve finite
-    damping_max: float                # [m/s] damping at singular_stop when moving towards a singularity
-    singular_slow: float              # [1] inverse condition number below which motion towards it slows
-    singular_stop: float              # [1] inverse condition number at which motion towards it stops
-    joint_limit_margin: float         # [rad | m]
+    singular_band: float              # [1] relative singular value below which a direction is damped
+    damping_max: float                # [1] damping at a zero singular value, relative to the largest one
     null_space_gain: float            # [rad/s] joint centring speed at a limit (redundant arms only)
-    probe_step: float = 1e-3          # [rad] joint-space step of the direction probe
 
 
 @dataclass(frozen=True)
@@ -38,10 +40,9 @@ class VelocityIkResult:
     """What :func:`solve_velocity_ik` decided."""
 
     joint_velocity: np.ndarray        # [rad/s | m/s]
-    manipulability: float             # [0..1] inverse condition number of the task Jacobian, 1 = isotropic
-    singularity_scale: float          # [0..1] speed factor applied for a singularity, 1 = not slowed
-    towards_singularity: bool         # the unslowed solution lowered the manipulability
-    blocked_joints: Tuple[int, ...]   # joints locked at their limit margin
+    manipulability: float             # [0..1] smallest over largest in-rank singular value, 1 = isotropic
+    followed: float                   # [0..1] part of the reachable task the damping kept, 1 = undamped
+    blocked_joints: Tuple[int, ...]   # joints held at their position bound
     velocity_scale: float             # [0..1] factor applied to respect the joint velocity limits
 
 
@@ -49,78 +50,117 @@ def task_jacobian(jacobian: np.ndarray, position_only: bool, orientation_length:
     """The rows of the 6 x n ``jacobian`` the task uses, angular rows weighted by ``orientation_length`` [m]."""
     if position_only:
         return jacobian[:3]
-    return np.vstack([jacobian[:3], orientation_length * jacobian[3:]])
+    weighted = jacobian.copy()
+    weighted[3:] *= orientation_length
+    return weighted
 
 
-def inverse_condition(jacobian: np.ndarray) -> float:
-    """Smallest over largest singular value [0..1] (0 when the rows outnumber the columns or J = 0)."""
-    rows, cols = jacobian.shape
-    if cols < rows:
-        return 0.0
-    s = np.linalg.svd(jacobian, compute_uv=False)
-    return float(s[-1] / s[0]) if s[0] > 0.0 else 0.0
+def decompose(task_jac: np.ndarray):
+    """(U, s, Vᵀ) of the task Jacobian, reduced: the one SVD of a step."""
+    return np.linalg.svd(task_jac, full_matrices=False)
 
 
-def _damped_solve(jac: np.ndarray, task: np.ndarray, free: np.ndarray, damping: float, q: np.ndarray,
-                  lower: np.ndarray, upper: np.ndarray, null_space_gain: float) -> np.ndarray:
-    """Damped least-squares joint velocity using only the ``free`` joints, plus joint centring in the null space."""
-    jf = jac[:, free]
-    rows = jf.shape[0]
-    inverse = jf.T @ np.linalg.inv(jf @ jf.T + damping * damping * np.eye(rows))
-    qdot = np.zeros(jac.shape[1])
-    qdot_free = inverse @ task
-    if jf.shape[1] > rows and null_space_gain > 0.0:
-        qf, lo, hi = q[free], lower[free], upper[free]
-        finite = np.isfinite(lo) & np.isfinite(hi)
-        centring = np.zeros_like(qf)
-        half = 0.5 * (hi[finite] - lo[finite])
-        centring[finite] = -null_space_gain * (qf[finite] - 0.5 * (hi[finite] + lo[finite])) / half
-        qdot_free = qdot_free + (np.eye(jf.shape[1]) - inverse @ jf) @ centring
-    qdot[free] = qdot_free
-    return qdot
+def structural_rank(singular_values: np.ndarray) -> int:
+    """Number of singular values above ``RANK_TOLERANCE`` of the largest."""
+    s = singular_values
+    return int(np.count_nonzero(s > RANK_TOLERANCE * s[0])) if s.size and s[0] > 0.0 else 0
 
 
-def solve_velocity_ik(jacobian_of: Callable[[np.ndarray], np.ndarray], q: np.ndarray, twist: np.ndarray,
-                      lower: np.ndarray, upper: np.ndarray, velocity_limits: np.ndarray,
-                      settings: VelocityIkSettings, jacobian: Optional[np.ndarray] = None) -> VelocityIkResult:
+def task_rank(chain, position_only: bool, orientation_length: float, samples: int = 16) -> int:
+    """The task's actual rank for ``chain``: the largest structural rank over random in-limit configurations
+    (seeded, so always the same); a singular configuration alone does not lower it."""
+    rng = np.random.default_rng(0)
+    lower = np.where(np.isfinite(chain.lower), chain.lower, -np.pi)
+    upper = np.where(np.isfinite(chain.upper), chain.upper, np.pi)
+    return max(structural_rank(np.linalg.svd(task_jacobian(chain.jacobian(rng.uniform(lower, upper)), position_only,
+                                                           orientation_length), compute_uv=False))
+               for _ in range(samples))
+
+
+def manipulability(singular_values: np.ndarray, rank: int) -> float:
+    """Smallest in-rank singular value over the largest [0..1] (0 for J = 0)."""
+    s = singular_values
+    return float(s[rank - 1] / s[0]) if rank > 0 and s[0] > 0.0 else 0.0
+
+
+def inverse_condition(task_jac: np.ndarray) -> float:
+    """:func:`manipulability` of ``task_jac`` on its structural rank at this configuration."""
+    s = np.linalg.svd(task_jac, compute_uv=False)
+    return manipulability(s, structural_rank(s))
+
+
+def _centring(q: np.ndarray, lower: np.ndarray, upper: np.ndarray, gain: float) -> np.ndarray:
+    """Joint velocity [rad/s] towards the middle of each finite range, ``gain`` at a limit."""
+    finite = np.isfinite(lower) & np.isfinite(upper)
+    centring = np.zeros(q.size)
+    half = 0.5 * (upper[finite] - lower[finite])
+    centring[finite] = -gain * (q[finite] - 0.5 * (upper[finite] + lower[finite])) / half
+    return centring
+
+
+def _filtered_solve(u: np.ndarray, s: np.ndarray, vt: np.ndarray, task: np.ndarray, rank: int, largest: float,
+                    settings: VelocityIkSettings):
+    """(joint velocity, kept part s·gain per direction, task coordinates) of the damped solve on the first ``rank``
+    singular directions; the damping of a direction rises smoothly as its singular value falls below
+    ``singular_band``·``largest`` (the largest singular value of the whole task)."""
+    s_r = s[:rank]
+    relative = s_r / largest
+    damping_sq = (settings.damping_max * largest) ** 2 * np.maximum(1.0 - (relative / settings.singular_band) ** 2,
+                                                                    0.0)
+    gain = s_r / (s_r * s_r + damping_sq)                # [rad/s per task unit] along each singular direction
+    coordinates = u[:, :rank].T @ task
+    return vt[:rank].T @ (gain * coordinates), s_r * gain, coordinates
+
+
+def _null_space_part(vt_r: np.ndarray, kept: np.ndarray, centring: np.ndarray) -> np.ndarray:
+    """``centring`` minus what of it the solve would turn into task motion: (I − J⁺J)·centring."""
+    return centring - vt_r.T @ (kept * (vt_r @ centring))
+
+
+def solve_velocity_ik(jacobian: np.ndarray, q: np.ndarray, twist: np.ndarray, lower: np.ndarray, upper: np.ndarray,
+                      lowest: np.ndarray, highest: np.ndarray, velocity_limits: np.ndarray,
+                      settings: VelocityIkSettings, rank: Optional[int] = None, svd=None) -> VelocityIkResult:
     """Joint velocity [rad/s] realising ``twist`` (6: vx, vy, vz [m/s], wx, wy, wz [rad/s] in the base frame; or 3:
-    linear only, the position-only task) at joint position ``q``; ``jacobian_of(q)`` gives the 6 x n Jacobian
-    (``jacobian``, when given, is its value at ``q``, saving one evaluation)."""
-    q, twist = np.asarray(q, float), np.asarray(twist, float)
-    lower, upper = np.asarray(lower, float), np.asarray(upper, float)
+    linear only, the position-only task) at joint position ``q`` with the 6 x n ``jacobian``.
+
+    ``lower``/``upper`` [rad] are the joint limits (for the centring), ``lowest``/``highest`` [rad/s] the position
+    bounds on each joint velocity (each containing 0), ``velocity_limits`` [rad/s] the joint speed limits. ``rank``
+    is the task's actual rank (:func:`task_rank`; default: the structural rank here) and ``svd`` the result of
+    :func:`decompose` on the task Jacobian when the caller already has it."""
     position_only = twist.size == 3
     length = settings.orientation_length
-    jac = task_jacobian(np.asarray(jacobian_of(q) if jacobian is None else jacobian, float), position_only, length)
+    jt = task_jacobian(jacobian, position_only, length)
     task = twist if position_only else np.concatenate([twist[:3], length * twist[3:]])
-    manipulability = inverse_condition(jac)
-    free = np.ones(q.size, bool)
-
-    def solve(damping: float) -> np.ndarray:
-        """Solve, locking joints that would leave through their margin until none does."""
-        for _ in range(q.size):
-            qdot = _damped_solve(jac, task, free, damping, q, lower, upper, settings.null_space_gain)
-            leaving = outward_at_margin(q, qdot, lower, upper, settings.joint_limit_margin) & free
-            if not leaving.any():
-                return qdot
-            free[leaving] = False
-            if not free.any():
-                break
-        return np.zeros(q.size)
-
-    qdot = solve(settings.regularization)
-    towards, scale = False, 1.0
-    speed = float(np.linalg.norm(qdot))
-    if manipulability < settings.singular_slow and speed > 0.0:
-        probe = q + settings.probe_step * qdot / speed
-        probe_jac = task_jacobian(np.asarray(jacobian_of(probe), float), position_only, length)
-        towards = inverse_condition(probe_jac) < manipulability
-        if towards:
-            scale = min(max((manipulability - settings.singular_stop)
-                            / (settings.singular_slow - settings.singular_stop), 0.0), 1.0)
-            damping = settings.regularization + (settings.damping_max - settings.regularization) * (1.0 - scale)
-            qdot = solve(damping) * scale
+    u, s, vt = decompose(jt) if svd is None else svd
+    r = structural_rank(s) if rank is None else min(rank, s.size)
+    measure = manipulability(s, r)
+    n = q.size
+    if r == 0:
+        return VelocityIkResult(np.zeros(n), 0.0, 0.0, (), 1.0)
+    qdot, kept, coordinates = _filtered_solve(u, s, vt, task, r, s[0], settings)
+    reachable = float(np.linalg.norm(coordinates))
+    followed = float(np.linalg.norm(kept * coordinates)) / reachable if reachable > 0.0 else 1.0
+    centring = _centring(q, lower, upper, settings.null_space_gain) if settings.null_space_gain > 0.0 else None
+    if centring is not None and n > r:
+        qdot += _null_space_part(vt[:r], kept, centring)
+    held = np.zeros(n, bool)
+    for _ in range(n):      # rare: a joint at its bound; the task is re-solved (one more SVD) without it
+        over = ((qdot > highest + BOUND_TOLERANCE) | (qdot < lowest - BOUND_TOLERANCE)) & ~held
+        if not over.any():
+            break
+        held |= over
+        qdot[over] = np.minimum(np.maximum(qdot[over], lowest[over]), highest[over])
+        free = ~held
+        if not free.any():
+            break
+        uf, sf, vtf = decompose(jt[:, free])
+        rf = min(r, int(np.count_nonzero(sf > RANK_TOLERANCE * s[0])))
+        qdot_free, kept_free, _ = _filtered_solve(uf, sf, vtf, task - jt[:, held] @ qdot[held], rf, s[0], settings)
+        if centring is not None and free.sum() > rf:
+            qdot_free += _null_space_part(vtf[:rf], kept_free, centring[free])
+        qdot[free] = qdot_free
+    qdot = np.minimum(np.maximum(qdot, lowest), highest)
     qdot, velocity_scale = scale_to_velocity_limits(qdot, velocity_limits)
     if not np.all(np.isfinite(qdot)):
-        qdot = np.zeros(q.size)
-    return VelocityIkResult(qdot, manipulability, scale, towards, tuple(int(i) for i in np.flatnonzero(~free)),
-                            velocity_scale)
+        qdot = np.zeros(n)
+    return VelocityIkResult(qdot, measure, followed, tuple(int(i) for i in np.flatnonzero(held)), velocity_scale)
