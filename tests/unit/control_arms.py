@@ -32,25 +32,36 @@ def arm_7dof_chain() -> KinematicChain:
     return KinematicChain.from_urdf_file(IIWA_URDF, "lbr_iiwa_link_0", "lbr_iiwa_link_7")
 
 
-def fast_jaco_chain() -> KinematicChain:
-    """The Jaco2 with its arm joints' URDF velocity limits replaced by FAST_JACO_SPEEDS."""
-    with open(urdf_path("j2n6s300")) as f:
-        text = f.read()
+def _read(path: str):
+    def text() -> str:
+        with open(path, encoding="utf-8") as stream:
+            return stream.read()
+    return text
+
+
+def fast_jaco_urdf() -> str:
+    """The Jaco2's URDF with its arm joints' velocity limits replaced by FAST_JACO_SPEEDS."""
+    text = _read(urdf_path("j2n6s300"))()
     for joint, speed in enumerate(FAST_JACO_SPEEDS, start=1):
         text = re.sub(rf'(<joint name="j2n6s300_joint_{joint}".*?velocity=")[^"]*', rf"\g<1>{speed}", text,
                       count=1, flags=re.S)
-    return KinematicChain.from_urdf_string(text, BASE_LINK, TIP_LINK)
+    return text
 
 
-FAST_ARMS = {   # name -> chain factory: arms for the guarantee tests and bench_regulator_paths.py
-    "jaco": jaco_chain,
-    "jaco_fast_joints": fast_jaco_chain,
-    "iiwa": arm_7dof_chain,
-    "panda": lambda: KinematicChain.from_urdf_file(os.path.join(DATA, "franka_panda", "panda.urdf"),
-                                                   "panda_link0", "panda_link8"),
-    "panda_5dof": lambda: KinematicChain.from_urdf_file(os.path.join(DATA, "franka_panda", "panda.urdf"),
-                                                        "panda_link0", "panda_link5"),
-    "xarm6": lambda: KinematicChain.from_urdf_file(os.path.join(DATA, "xarm", "xarm6_robot.urdf"),
-                                                   "link_base", "link6"),
-    "pendulum5": lambda: KinematicChain.from_urdf_file(os.path.join(DATA, "pendulum5.urdf"), "world", "link4"),
+def fast_jaco_chain() -> KinematicChain:
+    return KinematicChain.from_urdf_string(fast_jaco_urdf(), BASE_LINK, TIP_LINK)
+
+
+PANDA_URDF = os.path.join(DATA, "franka_panda", "panda.urdf")
+ARM_MODELS = {   # name -> (URDF text factory, base link, tip link): arms nobody here wrote, and the Jaco
+    "jaco": (_read(urdf_path("j2n6s300")), BASE_LINK, TIP_LINK),
+    "jaco_fast_joints": (fast_jaco_urdf, BASE_LINK, TIP_LINK),
+    "iiwa": (_read(IIWA_URDF), "lbr_iiwa_link_0", "lbr_iiwa_link_7"),
+    "panda": (_read(PANDA_URDF), "panda_link0", "panda_link8"),
+    "panda_5dof": (_read(PANDA_URDF), "panda_link0", "panda_link5"),
+    "xarm6": (_read(os.path.join(DATA, "xarm", "xarm6_robot.urdf")), "link_base", "link6"),
+    "pendulum5": (_read(os.path.join(DATA, "pendulum5.urdf")), "world", "link4"),
 }
+# name -> chain factory: arms for the guarantee tests, bench_regulator_paths.py and bench_go_to_pose.py
+FAST_ARMS = {name: (lambda spec=spec: KinematicChain.from_urdf_string(spec[0](), spec[1], spec[2]))
+             for name, spec in ARM_MODELS.items()}
