@@ -38,8 +38,8 @@ def test_teleop_in_simulation_and_the_demo_on_top_of_it(monkeypatch):
 
 
 def test_an_unknown_camera_names_the_missing_launch_file(monkeypatch):
-    with pytest.raises(RLException, match="webcam.launch"):
-        _load("teleop.launch", "camera:=webcam", monkeypatch=monkeypatch)
+    with pytest.raises(RLException, match="no_such_camera.launch"):
+        _load("teleop.launch", "camera:=no_such_camera", monkeypatch=monkeypatch)
 
 
 def _remaps(cfg, node):
