@@ -13,6 +13,9 @@
   <arg name="depth" default="/camera/depth/image_raw" doc="depth topic (16UC1 [mm] or 32FC1 [m])"/>
   <arg name="camera_info" default="/camera/depth/camera_info" doc="the depth image's CameraInfo topic"/>
   <arg name="rgb" default="/camera/rgb/image_raw" doc="RGB topic (registered to depth when both are used)"/>
+  <arg name="detector" default="depth" doc="depth | landmarks (MediaPipe hand landmarks on the RGB image, e.g. camera:=webcam)"/>
+  <arg name="rgb_camera_info" default="/camera/rgb/camera_info" doc="with detector:=landmarks: the RGB CameraInfo"/>
+  <arg name="aligned_depth" default="" doc="with detector:=landmarks: depth registered to the RGB image (optional)"/>
   <arg name="mount" default="false" doc="with camera:=external: publish base -> camera_link (config/camera_mount.yaml)"/>
   <arg name="arm" default="kinova" doc="kinova (the Jaco on USB) | pybullet (simulation)"/>
   <arg name="variant" default="j2n6s300" doc="j2n6s300 (Jaco2) | jaco_v1"/>
@@ -38,6 +41,9 @@
     <arg name="depth" value="$(arg depth)"/>
     <arg name="camera_info" value="$(arg camera_info)"/>
     <arg name="rgb" value="$(arg rgb)"/>
+    <arg name="detector" value="$(arg detector)"/>
+    <arg name="rgb_camera_info" value="$(arg rgb_camera_info)"/>
+    <arg name="aligned_depth" value="$(arg aligned_depth)"/>
   </include>
   <include file="$(dirname)/regulator.launch">
     <arg name="mode" value="$(arg mode)"/>

@@ -165,3 +165,10 @@ def test_the_yaml_sets_every_parameter_to_its_declared_default(name, section, cl
     values = load_yaml_section(os.path.join(LAUNCH, "..", "config", name), section)
     assert set(values) == set(cls.__dataclass_fields__)
     assert load_config(cls, values, section=section) == cls()
+
+
+def test_teleop_with_a_webcam_and_the_landmark_detector(monkeypatch):
+    cfg = _load("teleop.launch", "camera:=webcam", "detector:=landmarks", "arm:=pybullet", monkeypatch=monkeypatch)
+    assert {n.name for n in cfg.nodes} == {"webcam", "camera_mount", "landmark_detector", "regulator",
+                                           "hw_interface", "robot_state_publisher"}
+    assert cfg.params["/camera_mount/optical_frames"].value == ["camera_rgb_optical_frame"]
