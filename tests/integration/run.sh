@@ -12,7 +12,9 @@ for launch in "$here"/*.test; do
   [[ -n "$filter" && "$name" != *"$filter"* ]] && continue
   echo "[rostest] $name"
   start=$(date +%s)
-  if timeout 600 rostest --text jaco_teleop_tests "$(basename "$launch")" >"$ROS_LOG_DIR/$name.out" 2>&1 && grep -q "SUCCESS" "$ROS_LOG_DIR/$name.out"; then
+  # every <test> of the file prints its own RESULT line: all must be SUCCESS (rostest --text's exit status is not)
+  if timeout 600 rostest --text jaco_teleop_tests "$(basename "$launch")" >"$ROS_LOG_DIR/$name.out" 2>&1 \
+      && grep -q "RESULT: SUCCESS" "$ROS_LOG_DIR/$name.out" && ! grep -q "RESULT: FAIL" "$ROS_LOG_DIR/$name.out"; then
     passed=$((passed + 1)); echo "[rostest] $name: passed ($(( $(date +%s) - start )) s)"
   else
     failed=$((failed + 1)); failed_names+=("$name")
