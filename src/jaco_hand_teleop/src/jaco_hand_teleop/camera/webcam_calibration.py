@@ -61,7 +61,7 @@ def load_calibration(path: str) -> CameraCalibration:
     except OSError as exc:
         raise ConfigError(f"camera calibration {path}: {exc.strerror}") from None
     except yaml.YAMLError as exc:
-        raise ConfigError(f"camera calibration {path} is not valid YAML: {exc}") from None
+        raise ConfigError(f"camera calibration {path} is not valid YAML: {' '.join(str(exc).split())}") from None
     try:
         if not isinstance(data, dict):
             raise ConfigError("expected a mapping with image_width, image_height, camera_matrix, ...")

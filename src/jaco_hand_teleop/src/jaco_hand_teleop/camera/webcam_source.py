@@ -1,4 +1,5 @@
 """Frames from a V4L2 camera or a video file through OpenCV (cv2.VideoCapture), as BGR arrays."""
+import os
 import re
 from typing import Optional
 
@@ -25,7 +26,10 @@ class WebcamSource:
         if self.is_file:
             self._capture = cv2.VideoCapture(device)
         else:
-            self._capture = cv2.VideoCapture(int(_CAMERA.match(device).group(1)), cv2.CAP_V4L2)
+            index = int(_CAMERA.match(device).group(1))
+            if not os.path.exists(f"/dev/video{index}"):  # said in one line here, before OpenCV warns on its own
+                raise HardwareError(f"webcam: no V4L2 camera /dev/video{index} (is it plugged in? `ls /dev/video*`)")
+            self._capture = cv2.VideoCapture(index, cv2.CAP_V4L2)
             for prop, value in ((cv2.CAP_PROP_FRAME_WIDTH, width), (cv2.CAP_PROP_FRAME_HEIGHT, height),
                                 (cv2.CAP_PROP_FPS, fps)):
                 if value:
