@@ -12,5 +12,6 @@ webcam:
   calibration_file: ""           # camera_calibration YAML (image_width, camera_matrix, distortion_coefficients, ...);
                                  # scaled to the streamed size when its aspect ratio matches; "" = horizontal_fov
   horizontal_fov: 1.0472         # [rad] (60 deg) field of view across the image without a calibration file: a
-                                 # typical webcam has 55-78 deg; a wrong value scales x, y and z of the hand alike
+                                 # typical webcam has 55-78 deg; a wrong value scales the hand's distance (z) by
+                                 # tan(true/2) / tan(this/2), about +-25 % over that range (x, y barely change)
   frame_timeout: 2.0             # [s] a camera that delivers no frame this long stops the node (exit 1)

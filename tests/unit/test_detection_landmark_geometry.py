@@ -180,3 +180,15 @@ def test_config_rejects_a_bad_range_naming_the_key():
         load_config(LandmarkDetectorConfig, {"palm_length": 0.5}, section="landmark_detector")
     with pytest.raises(ConfigError, match="min_range"):
         load_config(LandmarkDetectorConfig, {"min_range": 3.0, "max_range": 1.0}, section="landmark_detector")
+
+
+def test_a_wrong_focal_length_scales_the_distance_and_leaves_the_sideways_position():
+    # the documented error of a wrong default field of view: z scales with the focal length, x and y stay
+    points = hand_in_camera(FACING_UP, (0.1, -0.05, 0.7), is_open=True)
+    pixels = CAMERA.project(points)
+    shape = points - points[0]
+    wide = CameraIntrinsics(width=640, height=480, fx=1.2 * CAMERA.fx, fy=1.2 * CAMERA.fy, cx=CAMERA.cx, cy=CAMERA.cy)
+    true_centre = geometry.palm_centre(points)
+    centre = geometry.palm_centre(shape) + geometry.camera_translation(shape, pixels, wide)
+    assert centre[2] / true_centre[2] == pytest.approx(1.2, rel=0.01)
+    np.testing.assert_allclose(centre[:2], true_centre[:2], atol=0.002)
