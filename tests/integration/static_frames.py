@@ -8,7 +8,7 @@ from jaco_hand_teleop.camera.camera_mount import pose_from_xyz_rpy
 from jaco_hand_teleop.ros_transforms import transform_msg
 
 if __name__ == "__main__":
-    rospy.init_node("static_frames")
+    rospy.init_node("static_frames", disable_rostime=True)  # no /clock subscription: static tf needs none
     stamp = rospy.Time.now()
     broadcaster = tf2_ros.StaticTransformBroadcaster()
     broadcaster.sendTransform([transform_msg(parent, child, pose_from_xyz_rpy(values[:3], values[3:]), stamp)

@@ -39,7 +39,8 @@ class RealSenseFrame:
 
 
 class RealSense:
-    """A started pipeline on the first (or ``cfg.serial``) camera, or playing ``cfg.bag`` in real time."""
+    """A started pipeline on the first (or ``cfg.serial``) camera, or playing ``cfg.bag`` (every frame, as fast as
+    :meth:`read` is called)."""
 
     def __init__(self, cfg: RealSenseConfig, rs=None):
         if rs is None:
@@ -69,8 +70,8 @@ class RealSense:
             raise HardwareError(f"realsense: cannot start {'playback of ' + cfg.bag if cfg.bag else 'the camera'}: "
                                 f"{exc}") from None
         device = profile.get_device()
-        if cfg.bag:
-            device.as_playback().set_real_time(True)
+        if cfg.bag:   # frames as fast as they are taken, none dropped: the node paces them by their timestamps
+            device.as_playback().set_real_time(False)
         self.depth_scale = device.first_depth_sensor().get_depth_scale()
         streams = {s.stream_type(): s for s in profile.get_streams()}
         self.has_color = rs.stream.color in streams
