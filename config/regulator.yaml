@@ -48,9 +48,9 @@ regulator:
                                  # keeps the room it needs to stop at joint_acceleration_limit (grows with speed)
   # --- velocity IK (singular-value-filtered least squares, one SVD per step)
   orientation_length: 0.2        # [m] a rad/s of tool rotation weighs like this many m/s
-  singular_band: 0.02            # [0..1] a task direction whose singular value is below this fraction of the
+  singular_band: 0.08            # [0..1] a task direction whose singular value is below this fraction of the
                                  # largest is damped (status SINGULARITY when that loses a noticeable part)
-  damping_max: 0.01              # [0..1] damping at a zero singular value, as a fraction of the largest; it rises
+  damping_max: 0.02              # [0..1] damping at a zero singular value, as a fraction of the largest; it rises
                                  # smoothly from 0 at the band edge (no stop: the arm can always move on or away)
   null_space_gain: 0.3           # [rad/s] joint centring speed for redundant arms
   # --- outputs

@@ -52,7 +52,7 @@ def test_damping_near_a_singularity_is_smooth_and_never_a_stop(jaco):
     assert measure(q5_star) < 1e-4
     length = SETTINGS.orientation_length
     followed, speeds = [], []
-    for offset in np.linspace(0.6, 0.002, 120):        # approach the singularity from above
+    for offset in np.linspace(1.2, 0.002, 240):        # approach the singularity from above
         q = JACO_HOME.copy()
         q[4] = q5_star + offset
         u, s, _ = np.linalg.svd(task_jacobian(jaco.jacobian(q), False, length))
@@ -69,7 +69,7 @@ def test_damping_near_a_singularity_is_smooth_and_never_a_stop(jaco):
     assert all(b <= a + 1e-9 for a, b in zip(followed, followed[1:]))      # damping rises monotonically
     assert min(followed) > 0.0 and followed[-1] < 0.5                       # damped a lot, yet moving
     assert max(np.abs(np.diff(followed))) < 0.1                             # no jump (5 mrad steps)
-    assert measure(q5_star + 0.6) > band and measure(q5_star + 0.002) < 0.2 * band
+    assert measure(q5_star + 1.2) > band and measure(q5_star + 0.002) < 0.2 * band
     # the joint speed stays bounded: at most 1/(2·damping) per unit of task speed, whatever the singular value
     largest = np.linalg.svd(task_jacobian(jaco.jacobian(JACO_HOME), False, length), compute_uv=False)[0]
     assert max(speeds) <= 1.1 * 0.005 / (2 * SETTINGS.damping_max * largest * np.sqrt(0.75))

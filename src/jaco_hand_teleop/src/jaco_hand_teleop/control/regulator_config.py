@@ -57,8 +57,8 @@ class RegulatorConfig:
     joint_limit_margin: float = param(0.05, unit="rad", low=0.0, high=0.5)
     # velocity IK
     orientation_length: float = param(0.2, unit="m", low=0.0, high=2.0, low_open=True)
-    singular_band: float = param(0.02, unit="1", low=0.0, high=1.0, low_open=True)
-    damping_max: float = param(0.01, unit="1", low=0.0, high=1.0, low_open=True)
+    singular_band: float = param(0.08, unit="1", low=0.0, high=1.0, low_open=True)
+    damping_max: float = param(0.02, unit="1", low=0.0, high=1.0, low_open=True)
     null_space_gain: float = param(0.3, unit="rad/s", low=0.0, high=5.0)
     # outputs
     status_rate_hz: float = param(2.0, unit="Hz", low=0.1, high=100.0)

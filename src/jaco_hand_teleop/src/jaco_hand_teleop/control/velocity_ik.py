@@ -100,21 +100,25 @@ def _centring(q: np.ndarray, lower: np.ndarray, upper: np.ndarray, gain: float) 
 
 def _filtered_solve(u: np.ndarray, s: np.ndarray, vt: np.ndarray, task: np.ndarray, rank: int, largest: float,
                     settings: VelocityIkSettings):
-    """(joint velocity, kept part s·gain per direction, task coordinates) of the damped solve on the first ``rank``
+    """(joint velocity, kept part s·gain per direction (None: all 1), task coordinates) of the damped solve on the
+    first ``rank``
     singular directions; the damping of a direction rises smoothly as its singular value falls below
     ``singular_band``·``largest`` (the largest singular value of the whole task)."""
     s_r = s[:rank]
+    coordinates = task @ u[:, :rank]
+    if s_r[-1] >= settings.singular_band * largest:     # nothing in the band: the exact pseudo-inverse
+        return (coordinates / s_r) @ vt[:rank], None, coordinates
     relative = s_r / largest
     damping_sq = (settings.damping_max * largest) ** 2 * np.maximum(1.0 - (relative / settings.singular_band) ** 2,
                                                                     0.0)
     gain = s_r / (s_r * s_r + damping_sq)                # [rad/s per task unit] along each singular direction
-    coordinates = u[:, :rank].T @ task
-    return vt[:rank].T @ (gain * coordinates), s_r * gain, coordinates
+    return (gain * coordinates) @ vt[:rank], s_r * gain, coordinates
 
 
 def _null_space_part(vt_r: np.ndarray, kept: np.ndarray, centring: np.ndarray) -> np.ndarray:
     """``centring`` minus what of it the solve would turn into task motion: (I − J⁺J)·centring."""
-    return centring - vt_r.T @ (kept * (vt_r @ centring))
+    along = vt_r @ centring
+    return centring - (along if kept is None else kept * along) @ vt_r
 
 
 def solve_velocity_ik(jacobian: np.ndarray, q: np.ndarray, twist: np.ndarray, lower: np.ndarray, upper: np.ndarray,
@@ -129,8 +133,9 @@ def solve_velocity_ik(jacobian: np.ndarray, q: np.ndarray, twist: np.ndarray, lo
     :func:`decompose` on the task Jacobian when the caller already has it."""
     position_only = twist.size == 3
     length = settings.orientation_length
-    jt = task_jacobian(jacobian, position_only, length)
-    task = twist if position_only else np.concatenate([twist[:3], length * twist[3:]])
+    jt = task_jacobian(jacobian, position_only, length) if svd is None else None
+    task = twist.copy()
+    task[3:] *= length
     u, s, vt = decompose(jt) if svd is None else svd
     r = structural_rank(s) if rank is None else min(rank, s.size)
     measure = manipulability(s, r)
@@ -138,10 +143,13 @@ def solve_velocity_ik(jacobian: np.ndarray, q: np.ndarray, twist: np.ndarray, lo
     if r == 0:
         return VelocityIkResult(np.zeros(n), 0.0, 0.0, (), 1.0)
     qdot, kept, coordinates = _filtered_solve(u, s, vt, task, r, s[0], settings)
-    reachable = float(np.linalg.norm(coordinates))
-    followed = float(np.linalg.norm(kept * coordinates)) / reachable if reachable > 0.0 else 1.0
-    centring = _centring(q, lower, upper, settings.null_space_gain) if settings.null_space_gain > 0.0 else None
-    if centring is not None and n > r:
+    followed = 1.0
+    if kept is not None:
+        reachable = float(np.sqrt(coordinates @ coordinates))
+        followed = float(np.sqrt((kept * coordinates) @ (kept * coordinates))) / reachable if reachable > 0.0 else 1.0
+    redundant = n > r and settings.null_space_gain > 0.0
+    centring = _centring(q, lower, upper, settings.null_space_gain) if redundant else None
+    if redundant:
         qdot += _null_space_part(vt[:r], kept, centring)
     held = np.zeros(n, bool)
     for _ in range(n):      # rare: a joint at its bound; the task is re-solved (one more SVD) without it
@@ -153,13 +161,15 @@ def solve_velocity_ik(jacobian: np.ndarray, q: np.ndarray, twist: np.ndarray, lo
         free = ~held
         if not free.any():
             break
+        jt = task_jacobian(jacobian, position_only, length) if jt is None else jt
         uf, sf, vtf = decompose(jt[:, free])
         rf = min(r, int(np.count_nonzero(sf > RANK_TOLERANCE * s[0])))
         qdot_free, kept_free, _ = _filtered_solve(uf, sf, vtf, task - jt[:, held] @ qdot[held], rf, s[0], settings)
-        if centring is not None and free.sum() > rf:
+        if redundant and free.sum() > rf:
             qdot_free += _null_space_part(vtf[:rf], kept_free, centring[free])
         qdot[free] = qdot_free
-    qdot = np.minimum(np.maximum(qdot, lowest), highest)
+    if held.any():
+        qdot = np.minimum(np.maximum(qdot, lowest), highest)
     qdot, velocity_scale = scale_to_velocity_limits(qdot, velocity_limits)
     if not np.all(np.isfinite(qdot)):
         qdot = np.zeros(n)
