@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from control_arms import JACO_HOME, jaco_chain
-from jaco_hand_teleop.camera.camera_mount import (OPTICAL_IN_BODY, CameraMountConfig, body_from_optical,
-                                                  pose_from_xyz_rpy, xyz_rpy_from_pose)
+from jaco_hand_teleop.camera.camera_mount import (OPTICAL_IN_BODY, CameraMountConfig, mount_yaml, pose_from_xyz_rpy,
+                                                  xyz_rpy_from_pose)
 from jaco_hand_teleop.config_loading import load_config, load_yaml_section
 from jaco_hand_teleop.control.regulator import Regulator
 from jaco_hand_teleop.control.regulator_config import RegulatorConfig
@@ -23,11 +23,15 @@ def test_optical_axes_below_camera_link_are_the_drivers():
     np.testing.assert_allclose(OPTICAL_IN_BODY[:3, 3], 0.0)
 
 
-def test_pose_round_trips_and_body_from_optical_undoes_the_optical_rotation():
+def test_pose_round_trips_through_xyz_rpy_and_the_written_yaml(tmp_path):
     body = pose_from_xyz_rpy((0.3, -0.2, 0.9), (0.1, 0.4, -2.0))
     xyz, rpy = xyz_rpy_from_pose(body)
     np.testing.assert_allclose(pose_from_xyz_rpy(xyz, rpy), body, atol=1e-12)
-    np.testing.assert_allclose(body_from_optical(body @ OPTICAL_IN_BODY), body, atol=1e-12)
+    mount = CameraMountConfig(xyz=tuple(xyz), rpy=tuple(rpy), optical_frames=("a_optical", "b_optical"))
+    (tmp_path / "mount.yaml").write_text(mount_yaml(mount, "a note"))
+    back = load_config(CameraMountConfig, load_yaml_section(str(tmp_path / "mount.yaml"), "camera_mount"))
+    np.testing.assert_allclose(back.body_pose(), body, atol=1e-4)   # written to 0.1 mm / 0.1 mrad
+    assert back.optical_frames == ("a_optical", "b_optical") and back.parent_frame == mount.parent_frame
 
 
 def test_default_mount_is_outside_the_arm_and_faces_the_user_in_front_of_the_robot():

@@ -65,3 +65,10 @@ def test_the_project_cameras_publish_their_mount_with_their_optical_frame(monkey
         cfg = _load("teleop.launch", f"camera:={camera}", "arm:=pybullet", monkeypatch=monkeypatch)
         assert {camera, "camera_mount"} <= {n.name for n in cfg.nodes}
         assert cfg.params["/camera_mount/optical_frames"].value == [frame]
+
+
+def test_the_mount_calibration_runs_camera_detector_and_arm_but_no_regulator(monkeypatch):
+    cfg = _load("calibrate_camera_mount.launch", "camera:=realsense", "arm:=pybullet", monkeypatch=monkeypatch)
+    names = {n.name for n in cfg.nodes}
+    assert {"calibrate_camera_mount", "realsense", "camera_mount", "hand_detector", "hw_interface"} <= names
+    assert "regulator" not in names   # it would engage on the palm held at the gripper and move the arm

@@ -33,11 +33,6 @@ def xyz_rpy_from_pose(pose: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
 OPTICAL_IN_BODY = pose_from_xyz_rpy((0.0, 0.0, 0.0), OPTICAL_RPY)  # optical frame in camera_link
 
 
-def body_from_optical(optical_pose: np.ndarray) -> np.ndarray:
-    """The camera_link pose whose optical frame has the pose ``optical_pose`` (both 4x4 in the same frame)."""
-    return np.asarray(optical_pose, float) @ np.linalg.inv(OPTICAL_IN_BODY)
-
-
 @dataclass(frozen=True)
 class CameraMountConfig:
     """The mount as published by the camera_mount node; see config/camera_mount.yaml."""
@@ -53,3 +48,19 @@ class CameraMountConfig:
     def body_pose(self) -> np.ndarray:
         """camera_link in the parent frame (4x4)."""
         return pose_from_xyz_rpy(self.xyz, self.rpy)
+
+
+def mount_yaml(cfg: CameraMountConfig, note: str) -> str:
+    """config/camera_mount.yaml for ``cfg``, with ``note`` (e.g. how it was calibrated) as a comment."""
+    def floats(values):
+        return "[" + ", ".join(f"{v:.4f}" for v in values) + "]"
+    return (f"# Where the camera is: its body frame camera_link (REP 103: x forward along the view, y left, z up) in the\n"
+            f"# robot's base frame, published as a static tf by the camera_mount node (launch/camera_mount.launch;\n"
+            f"# declared in jaco_hand_teleop/camera/camera_mount.py).\n"
+            f"# {note}\n"
+            f"camera_mount:\n"
+            f"  parent_frame: {cfg.parent_frame}  # robot base frame\n"
+            f"  frame: {cfg.frame}  # camera body frame\n"
+            f"  xyz: {floats(cfg.xyz)}  # [m] camera_link origin in the base frame\n"
+            f"  rpy: {floats(cfg.rpy)}  # [rad] fixed-axis roll, pitch, yaw\n"
+            f"  optical_frames: [{', '.join(cfg.optical_frames)}]  # published below camera_link (drivers' rotation)\n")
