@@ -17,7 +17,7 @@ def scale_to_velocity_limits(qdot: np.ndarray, limits: np.ndarray):
 def cap_speed(velocity: np.ndarray, cap: float):
     """(``velocity`` scaled so its norm is at most ``cap``, the scale factor [0..1])."""
     velocity = np.asarray(velocity, float)
-    speed = float(np.linalg.norm(velocity))
+    speed = float(np.sqrt(velocity @ velocity))
     if speed <= cap:
         return velocity, 1.0
     return velocity * (cap / speed), cap / speed
@@ -64,7 +64,8 @@ def limit_command(desired: np.ndarray, previous: np.ndarray, lowest: np.ndarray,
     command = np.minimum(np.maximum(command, lowest), highest)
     scale = 1.0
     for jacobian, cap in ((linear_jacobian, linear_cap), (angular_jacobian, angular_cap)):
-        speed = float(np.linalg.norm(jacobian @ command))
+        tool = jacobian @ command
+        speed = float(np.sqrt(tool @ tool))
         if speed * scale > cap:
             scale = cap / speed
     if scale < 1.0:

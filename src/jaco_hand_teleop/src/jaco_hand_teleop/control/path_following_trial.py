@@ -66,8 +66,8 @@ def random_joint_walk(chain, rng: np.random.Generator, segments: int = 3, step: 
 
 
 def trial_config(chain, **overrides) -> RegulatorConfig:
-    """The default regulator config for a trial on ``chain``: orientation followed on 6-D tasks, palm motion 1:1
-    (the hand stays well in view), no clutch distance (long paths are not a hand leaving)."""
+    """The default regulator config for a trial on ``chain``: orientation followed on 6-D tasks, the palm moving
+    half the tool's displacement (long paths stay in view), no clutch distance (a long path is not a hand leaving)."""
     values = {"track_orientation": chain.dof >= 6, "motion_scale": 2.0, "disengage_distance": 0.0}
     values.update(overrides)
     return load_config(RegulatorConfig, values)
