@@ -1,11 +1,14 @@
 """The kinematics module on arms other than the Jaco, and its refusal of unusable descriptions."""
 import math
+import os
+import xml.etree.ElementTree as ET
 
 import numpy as np
 import pytest
 
 from jaco_hand_teleop.errors import ModelError
 from jaco_hand_teleop.kinematic_chain import KinematicChain
+from control_arms import DATA, FAST_ARMS
 from kinematics_reference import fd_jacobian
 
 
@@ -124,3 +127,16 @@ def test_wrong_joint_vector_length_is_refused():
     chain = KinematicChain.from_urdf_string(ARM3, "l0", "tool")
     with pytest.raises(ValueError, match="expected 3 joint values"):
         chain.fk([0, 0])
+
+
+def test_soft_limits_of_a_safety_controller_narrow_the_joint_range():
+    """pybullet_data's Franka Panda gives hard <limit>s and narrower <safety_controller> soft limits: the chain
+    keeps the narrower range (read here from the file itself)."""
+    root = ET.parse(os.path.join(DATA, "franka_panda", "panda.urdf")).getroot()
+    chain = FAST_ARMS["panda"]()
+    for i, name in enumerate(chain.joint_names):
+        joint = root.find(f"joint[@name='{name}']")
+        hard, soft = joint.find("limit"), joint.find("safety_controller")
+        assert chain.lower[i] == max(float(hard.get("lower")), float(soft.get("soft_lower_limit")))
+        assert chain.upper[i] == min(float(hard.get("upper")), float(soft.get("soft_upper_limit")))
+    assert chain.upper[3] < float(root.find("joint[@name='panda_joint4']/limit").get("upper"))   # soft wins here

@@ -32,8 +32,8 @@ class UrdfJoint:
     child: str           # child link name
     origin: np.ndarray   # 4x4 homogeneous transform parent link frame -> joint (= child link) frame at q = 0
     axis: np.ndarray     # unit 3-vector in the joint frame
-    lower: float         # [rad | m]; -inf for continuous joints
-    upper: float         # [rad | m]; +inf for continuous joints
+    lower: float         # [rad | m]; -inf for continuous joints; the narrower of <limit> and <safety_controller>
+    upper: float         # [rad | m]; +inf for continuous joints; soft_lower_limit / soft_upper_limit
     velocity: float      # [rad/s | m/s]; +inf when the URDF gives none
     effort: float        # [N m | N]; +inf when the URDF gives none
 
@@ -134,6 +134,9 @@ def _joint(element) -> UrdfJoint:
     elif jtype in ("revolute", "prismatic"):
         lower = _limit_value(limit, "lower", 0.0, what)
         upper = _limit_value(limit, "upper", 0.0, what)
+        safety = element.find("safety_controller")   # soft limits inside the hard ones (e.g. the Franka Panda)
+        lower = max(lower, _limit_value(safety, "soft_lower_limit", lower, what))
+        upper = min(upper, _limit_value(safety, "soft_upper_limit", upper, what))
         if lower > upper:
             raise ModelError(f"{what}: limit lower={lower} is above upper={upper}")
     else:
