@@ -2,7 +2,9 @@
 hw_interface:
   type: pybullet              # backend: pybullet (simulation) | kinova (the real Jaco over USB)
   rate: 100.0                 # [Hz] read -> write loop; the Jaco needs exactly 100
-  watchdog_timeout: 0.05      # [s] a velocity command older than this commands zero
+  watchdog_timeout: 0.05      # [s] a velocity command older than this commands zero (at most 0.5)
+  acceleration_limit: 15.0    # [rad/s^2] of every joint's executed command; every stop decelerates at it
+  absurd_velocity_factor: 1.5 # [-] a velocity command beyond this x a joint's limit is refused (arm stops); below: scaled
   urdf_path: ""               # URDF file; empty = the /robot_description parameter
   arm_joints: [j2n6s300_joint_1, j2n6s300_joint_2, j2n6s300_joint_3, j2n6s300_joint_4, j2n6s300_joint_5, j2n6s300_joint_6]
   finger_joints: [j2n6s300_joint_finger_1, j2n6s300_joint_finger_2, j2n6s300_joint_finger_3]

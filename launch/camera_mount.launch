@@ -5,5 +5,5 @@
   <arg name="optical_frames" default="[camera_depth_optical_frame]" doc="YAML list; [] = only base -> camera_link"/>
   <rosparam command="load" file="$(dirname)/../config/camera_mount.yaml"/>
   <rosparam param="camera_mount/optical_frames" subst_value="true">$(arg optical_frames)</rosparam>
-  <node name="camera_mount" pkg="jaco_hand_teleop" type="camera_mount" output="screen" required="true"/>
+  <node name="camera_mount" pkg="jaco_hand_teleop" type="camera_mount" output="screen"/>
 </launch>

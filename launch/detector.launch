@@ -12,7 +12,7 @@
   <arg name="rgb_camera_info" default="/camera/rgb/camera_info" doc="landmarks: camera_info of the RGB image"/>
   <arg name="aligned_depth" default="" doc="landmarks: depth registered to the RGB image; empty: from the palm size"/>
   <rosparam command="load" file="$(dirname)/../config/detector.yaml" if="$(eval detector == 'depth')"/>
-  <node name="hand_detector" pkg="jaco_hand_teleop" type="hand_detector" output="screen" required="true"
+  <node name="hand_detector" pkg="jaco_hand_teleop" type="hand_detector" output="screen"
         if="$(eval detector == 'depth')">
     <remap from="/camera/depth/image_raw" to="$(arg depth)"/>
     <remap from="/camera/depth/camera_info" to="$(arg camera_info)"/>
@@ -20,7 +20,7 @@
   </node>
   <group if="$(eval detector == 'landmarks')">
     <rosparam command="load" file="$(dirname)/../config/landmark_detector.yaml"/>
-    <node name="landmark_detector" pkg="jaco_hand_teleop" type="landmark_detector" output="screen" required="true">
+    <node name="landmark_detector" pkg="jaco_hand_teleop" type="landmark_detector" output="screen">
       <remap from="/camera/rgb/image_raw" to="$(arg rgb)"/>
       <remap from="/camera/rgb/camera_info" to="$(arg rgb_camera_info)"/>
       <remap from="/camera/depth/image_raw" to="$(arg aligned_depth)" if="$(eval aligned_depth != '')"/>

@@ -2,7 +2,10 @@
   <!-- The hardware interface (config/hw_interface.yaml): the PyBullet simulation by default, the real Jaco with
        type:=kinova. roslaunch launch/hw_interface.launch [type:=kinova] [gui:=true] [sim_time:=true]
        Publishes /joint_states, /diagnostics (and /clock with sim_time); takes
-       /joint_group_velocity_controller/command, /joint_trajectory, /gripper/command; services /hw_interface/*. -->
+       /joint_group_velocity_controller/command, /joint_trajectory, /gripper/command; services /hw_interface/*.
+       The arm driver is the only required node of the shipped launches: when a client (camera, detector,
+       regulator) dies, hw_interface stays up, its watchdog stops the arm and it waits for the next command; when
+       hw_interface itself dies the launch ends, as nothing can move the arm any more. -->
   <arg name="type" default="pybullet" doc="backend: pybullet | kinova"/>
   <arg name="gui" default="false" doc="PyBullet window (needs a display)"/>
   <arg name="sim_time" default="false" doc="the loop publishes /clock and sets /use_sim_time"/>

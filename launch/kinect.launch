@@ -3,7 +3,7 @@
        says (tf base -> camera_link -> camera_depth_optical_frame; the node adds the RGB frame). Without a Kinect:
        FAKENECT_PATH=<dump dir> roslaunch launch/kinect.launch plays a fakenect dump back. -->
   <rosparam command="load" file="$(dirname)/../config/kinect.yaml"/>
-  <node name="kinect" pkg="jaco_hand_teleop" type="kinect" output="screen" required="true"/>
+  <node name="kinect" pkg="jaco_hand_teleop" type="kinect" output="screen"/>
   <include file="$(dirname)/camera_mount.launch">
     <arg name="optical_frames" value="[camera_depth_optical_frame]"/>
   </include>

@@ -4,7 +4,7 @@
        camera_color_optical_frame). Without a camera: roslaunch launch/realsense.launch bag:=recording.bag -->
   <arg name="bag" default="" doc="recording to play (.bag / .db3); empty: the live camera"/>
   <rosparam command="load" file="$(dirname)/../config/realsense.yaml"/>
-  <node name="realsense" pkg="jaco_hand_teleop" type="realsense" output="screen" required="true">
+  <node name="realsense" pkg="jaco_hand_teleop" type="realsense" output="screen">
     <param name="bag" value="$(arg bag)"/>
   </node>
   <include file="$(dirname)/camera_mount.launch">

@@ -4,7 +4,7 @@
   <arg name="scripted_hand" default="false" doc="publish a scripted hand on /hand (no detector needed)"/>
   <arg name="mode" default="tracking"/>
   <rosparam command="load" file="$(dirname)/../config/regulator.yaml"/>
-  <node name="regulator" pkg="jaco_hand_teleop" type="regulator" output="screen" required="true">
+  <node name="regulator" pkg="jaco_hand_teleop" type="regulator" output="screen">
     <param name="mode" value="$(arg mode)"/>
   </node>
   <group if="$(arg scripted_hand)">

@@ -4,7 +4,7 @@
        roslaunch launch/synthetic_camera.launch [mode:=routine|random] -->
   <arg name="mode" default="routine"/>
   <rosparam command="load" file="$(dirname)/../config/synthetic_camera.yaml"/>
-  <node name="synthetic_camera" pkg="jaco_hand_teleop" type="synthetic_camera" output="screen" required="true">
+  <node name="synthetic_camera" pkg="jaco_hand_teleop" type="synthetic_camera" output="screen">
     <param name="mode" value="$(arg mode)"/>
   </node>
   <include file="$(dirname)/camera_mount.launch">

@@ -9,7 +9,7 @@
   <arg name="calibration_file" default="" doc="camera_calibration YAML (default: config/webcam.yaml)"/>
   <arg name="mount" default="true" doc="publish the camera mount as tf (config/camera_mount.yaml)"/>
   <rosparam command="load" file="$(dirname)/../config/webcam.yaml"/>
-  <node name="webcam" pkg="jaco_hand_teleop" type="webcam" output="screen" required="true">
+  <node name="webcam" pkg="jaco_hand_teleop" type="webcam" output="screen">
     <param name="device" value="$(arg device)" type="str" if="$(eval device != '')"/>
     <param name="loop" value="$(arg loop)" type="bool" if="$(eval loop != '')"/>
     <param name="calibration_file" value="$(arg calibration_file)" if="$(eval calibration_file != '')"/>

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """rostest node for hw_watchdog.test: joint 1 follows a velocity command (checked by finite differences of the
-published positions), stops within watchdog timeout + one period after the commands stop, stays still on hold;
-prints the measured stop times and the loop rate/jitter from /diagnostics."""
+published positions), stops within watchdog timeout + the ramp down at the acceleration limit + one period after
+the commands stop, stays still on hold; prints the measured stop times and the loop rate/jitter from
+/diagnostics."""
 import sys
 import threading
 import unittest
@@ -29,6 +30,7 @@ class HwWatchdog(unittest.TestCase):
         self.pub = rospy.Publisher("/joint_group_velocity_controller/command", Float64MultiArray, queue_size=1)
         self.timeout = rospy.get_param("~watchdog_timeout")
         self.period = rospy.get_param("~period")
+        self.ramp = SPEED / rospy.get_param("/hw_interface/acceleration_limit")  # [s] from SPEED to rest
         deadline = rospy.get_time() + 30.0
         while not self.states and rospy.get_time() < deadline and not rospy.is_shutdown():
             rospy.sleep(0.05)
@@ -73,8 +75,8 @@ class HwWatchdog(unittest.TestCase):
             last_moving = max(s[0] for s in after if abs(s[2]) > AT_REST)
             first_rest = min(s[0] for s in after if s[0] > last_moving)
             self.assertTrue(all(abs(s[2]) < AT_REST for s in after if s[0] >= first_rest))
-            # the stop is commanded in the cycle after the last moving reading: within timeout + one period
-            self.assertLessEqual(last_moving - last, self.timeout + self.period + TRANSPORT)
+            # the stop starts in the cycle after the timeout and ramps down: within timeout + ramp + one period
+            self.assertLessEqual(last_moving - last, self.timeout + self.ramp + self.period + TRANSPORT)
             stops.append((last_moving - last, first_rest - last))
         for commanded, at_rest in stops:
             rospy.loginfo(f"watchdog stop: last moving reading {commanded * 1e3:.1f} ms, first reading at rest "

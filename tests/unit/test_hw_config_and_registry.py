@@ -1,5 +1,6 @@
 """Backend registry and the node's parameters: unknown types list the known ones, bad values name key and range."""
 import os
+import re
 
 import numpy as np
 import pytest
@@ -41,7 +42,11 @@ def test_backend_section_is_loaded_and_the_other_ignored():
 
 @pytest.mark.parametrize("params, message", [
     ({"rate": 0.5}, r"hw_interface.rate: 0.5 is out of range, allowed \[1.0, 1000.0\] Hz"),
-    ({"watchdog_timeout": 0.0}, r"hw_interface.watchdog_timeout: 0.0 is out of range, allowed \(0.0, 10.0\] s"),
+    ({"watchdog_timeout": 0.0}, r"hw_interface.watchdog_timeout: 0.0 is out of range, allowed \(0.0, 0.5\] s"),
+    ({"watchdog_timeout": 10.0}, r"hw_interface.watchdog_timeout: 10.0 is out of range, allowed \(0.0, 0.5\] s"),
+    ({"acceleration_limit": 0.0}, r"hw_interface.acceleration_limit: 0.0 is out of range"),
+    ({"absurd_velocity_factor": 0.9}, r"hw_interface.absurd_velocity_factor: 0.9 is out of range"),
+    ({"pybullet": 5}, r"hw_interface.pybullet: must be a mapping"),
     ({"pybullet": {"physics_rate": 10.0}}, r"hw_interface.pybullet.physics_rate: 10.0 is out of range"),
     ({"home": [1.0, 2.0]}, r"home has 2 values but arm_joints names 6 joints"),
     ({"type": "kinova", "rate": 50.0}, r"hw_interface.rate: the kinova backend needs exactly 100 Hz, got 50"),
@@ -50,6 +55,14 @@ def test_backend_section_is_loaded_and_the_other_ignored():
 def test_bad_values_name_the_key_and_the_allowed_range(params, message):
     with pytest.raises(ConfigError, match=message):
         load_hw_interface_config(params, "hw_interface")
+
+
+@pytest.mark.parametrize("scalar", [5, "x", [1, 2], 0])
+def test_a_scalar_parameter_section_is_one_config_error(scalar):
+    # `rosparam set /hw_interface 5` leaves the node's private namespace a number
+    expected = "^hw_interface: expected a mapping of parameters, got " + re.escape(repr(scalar))
+    with pytest.raises(ConfigError, match=expected):
+        load_hw_interface_config(scalar, "hw_interface")
 
 
 def test_the_shipped_yaml_is_valid():

@@ -46,7 +46,7 @@ def test_commanded_velocity_gives_the_integrated_motion():
 
 def test_velocity_beyond_the_urdf_limit_is_capped():
     loop, backend = _test_arm()
-    _run(loop, 0.0, 0.3, [5.0, 0.0, 0.0])
+    _run(loop, 0.0, 0.3, [1.4, 0.0, 0.0])  # 1.4 x the limit: scaled, not refused
     assert backend.state.arm_velocity[0] == pytest.approx(1.0, abs=1e-3)
 
 
@@ -57,17 +57,18 @@ def test_physics_steps_at_its_own_rate_whatever_the_control_rate(period):
     assert backend.steps == 400
 
 
-def test_arm_is_at_rest_within_the_watchdog_timeout_plus_one_period():
+def test_arm_is_at_rest_within_the_watchdog_timeout_plus_the_ramp_down_plus_one_period():
     loop, backend = _test_arm()
     t = _run(loop, 0.0, 0.5, [0.5, 0.0, 0.0])
     last_command = t
     speeds = []
-    for _ in range(12):
+    for _ in range(15):
         t = round(t + PERIOD, 9)
         loop.update(t, PERIOD)
         speeds.append((t - last_command, abs(backend.state.arm_velocity[0])))
+    ramp = 0.5 / loop.safety.acceleration_limit  # [s] from 0.5 rad/s to rest at the acceleration limit
     assert all(v > 0.4 for dt, v in speeds if dt < 0.05 - 1e-9)
-    assert all(v < 1e-3 for dt, v in speeds if dt >= 0.05 + PERIOD - 1e-9)
+    assert all(v < 1e-3 for dt, v in speeds if dt >= 0.05 + ramp + PERIOD - 1e-9)
 
 
 def _ik_down(chain, position, q):

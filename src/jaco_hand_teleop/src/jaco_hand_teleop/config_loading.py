@@ -94,6 +94,8 @@ def load_config(cls: Type[T], values: Optional[Mapping[str, Any]] = None, sectio
     """Build ``cls`` from ``values`` (missing keys take their defaults), validating every key once.
 
     Raises ConfigError naming ``section.key`` and the allowed range or choices."""
+    if values is not None and not isinstance(values, Mapping):  # e.g. `rosparam set /node 5`
+        raise ConfigError(f"{section or cls.__name__}: expected a mapping of parameters, got {values!r}")
     values = dict(values or {})
     prefix = f"{section}." if section else ""
     fields = {f.name: f for f in dataclasses.fields(cls)}

@@ -7,11 +7,16 @@ from typing import Dict, Optional, Sequence, Tuple
 
 import numpy as np
 
-from jaco_hand_teleop.errors import HardwareError
+from jaco_hand_teleop.errors import ConfigError, HardwareError
 from jaco_hw_interface.command_safety import CommandSafety, SafetyReport
 from jaco_hw_interface.command_watchdog import CommandWatchdog
+from jaco_hw_interface.hw_interface_config import HwInterfaceConfig
 from jaco_hw_interface.joint_trajectory_plan import JointTrajectoryPlan, homing_plan
 from jaco_hw_interface.robot_hw import CommandError, CommandMode, JointCommand, RobotHW
+
+
+GOAL_TOLERANCE = 1e-4  # [rad | m] a trajectory ends when every joint is this close to its goal (it brakes onto it)
+SETTLE_TIME = 0.5      # [s] or this long after its end time (a blocked joint does not keep it alive)
 
 
 class LoopMode(enum.Enum):
@@ -33,17 +38,25 @@ class CycleResult:
 class HardwareLoop:
     """Owns an initialised backend and feeds it safe commands. Velocity commands go stale after
     ``watchdog_timeout`` [s]; trajectories (and homing) run to their end and ignore velocity commands meanwhile;
-    every stop is a zero-velocity command with the gripper kept."""
+    every stop is a zero-velocity command with the gripper kept, reached at ``acceleration_limit`` [rad/s^2] (a
+    fault stops at once: the device takes no more commands). A velocity command with a joint beyond
+    ``absurd_velocity_factor`` times its limit is refused, a smaller excess is scaled to the limits."""
 
     def __init__(self, backend: RobotHW, watchdog_timeout: float, home: Sequence[float],
-                 homing_speed_fraction: float, reconnect_interval: float):
+                 homing_speed_fraction: float, reconnect_interval: float,
+                 acceleration_limit: float = HwInterfaceConfig.acceleration_limit,
+                 absurd_velocity_factor: float = HwInterfaceConfig.absurd_velocity_factor):
         limits = backend.limits
         if len(home) != limits.arm.count:
-            raise ValueError(f"home has {len(home)} values, the arm has {limits.arm.count} joints")
+            raise ConfigError(f"home has {len(home)} values, the arm has {limits.arm.count} joints")
+        outside = limits.arm.outside(home)
+        if outside:
+            raise ConfigError(f"home: {outside} (the URDF's limits)")
         self.backend = backend
         self.limits = limits
         self.watchdog = CommandWatchdog(watchdog_timeout)
-        self.safety = CommandSafety(limits, self.watchdog)
+        self.safety = CommandSafety(limits, self.watchdog, acceleration_limit)
+        self.absurd_velocity_factor = float(absurd_velocity_factor)
         self.home_position = np.asarray(home, float)
         self.homing_speed_fraction = float(homing_speed_fraction)
         self.reconnect_interval = float(reconnect_interval)
@@ -77,6 +90,12 @@ class HardwareLoop:
                          + ", ".join(self.limits.arm.names))
         if not np.all(np.isfinite(v)):
             self._refuse("velocity command contains NaN or inf: ignored (the watchdog will stop the arm)")
+        excess = np.abs(v) / (self.absurd_velocity_factor * self.limits.arm.velocity)
+        if np.any(excess > 1.0):
+            j = int(np.argmax(excess))
+            self._refuse(f"velocity command refused: {self.limits.arm.names[j]} at {v[j]:.4g} rad/s is more than "
+                         f"{self.absurd_velocity_factor:g} x its limit {self.limits.arm.velocity[j]:g} rad/s "
+                         "(the watchdog will stop the arm)")
         if self.plan is not None:
             self._refuse("velocity command ignored: a trajectory is running")
         self._velocity = v
@@ -97,6 +116,7 @@ class HardwareLoop:
         try:
             reordered = [(t, [p[i] for i in order]) for t, p in points]
             plan = JointTrajectoryPlan(time, self.backend.state.arm_position, reordered)
+            plan.require_within(self.limits.arm)
         except IndexError:
             self._refuse(f"trajectory points need {len(arm)} positions each")
         except CommandError as exc:
@@ -145,7 +165,8 @@ class HardwareLoop:
             if not self._plan_started:  # the plan's clock starts at the first cycle that follows it, or later
                 # when stamped for later (until then it holds its start position)
                 self.plan.start_time, self._plan_started = max(time, self._plan_start_at or time), True
-            if self.plan.done(time):
+            arrived = np.all(np.abs(self.plan.goal - np.asarray(q, float)) <= GOAL_TOLERANCE)
+            if self.plan.done(time) and (arrived or self.plan.done(time - SETTLE_TIME)):
                 self.plan = None
                 self.watchdog.reset()  # a velocity command older than the trajectory must not resume
             else:
@@ -162,6 +183,7 @@ class HardwareLoop:
             if self.mode is LoopMode.FAULT:  # no device access while the link is down
                 return CycleResult(self.mode, JointCommand.stop(self.backend.state.arm_position, self._gripper),
                                    SafetyReport(stale=True), self.last_fault)
+            self.safety.restart()  # reconnected: ramp from what the arm does now
         try:
             self.backend.read(time, period)
             request = self._request(time, period)

@@ -16,8 +16,12 @@ class HwInterfaceConfig:
 
     type: str = param("pybullet", doc="backend: pybullet (simulation) or kinova (the real Jaco over USB)")
     rate: float = param(100.0, unit="Hz", low=1.0, high=1000.0, doc="read/write loop rate (the Jaco needs 100)")
-    watchdog_timeout: float = param(0.05, unit="s", low=0.0, high=10.0, low_open=True,
+    watchdog_timeout: float = param(0.05, unit="s", low=0.0, high=0.5, low_open=True,
                                     doc="a velocity command older than this commands zero")
+    acceleration_limit: float = param(15.0, unit="rad/s^2", low=0.5, high=200.0,
+                                      doc="of the executed command, every joint; stops decelerate at it")
+    absurd_velocity_factor: float = param(1.5, low=1.0, high=100.0,
+                                          doc="a velocity command beyond this times a joint's limit is refused")
     urdf_path: str = param("", doc="robot URDF file; empty = the /robot_description parameter")
     arm_joints: tuple = param(JACO_ARM_JOINTS, doc="arm joints, the velocity command's order")
     finger_joints: tuple = param(JACO_FINGER_JOINTS, doc="gripper finger joints (0 open .. upper closed)")
@@ -40,6 +44,8 @@ class HwInterfaceConfig:
 def load_hw_interface_config(params: Mapping[str, Any], section: str) -> Tuple[HwInterfaceConfig, Type[RobotHW], Any]:
     """(node settings, backend class, backend settings) from the node's private parameters ``params``. Sections of
     the backends not chosen are ignored. Raises ConfigError naming the key."""
+    if not isinstance(params, Mapping):
+        raise ConfigError(f"{section}: expected a mapping of parameters, got {params!r}")
     values = dict(params)
     sections = {name: values.pop(name, None) or {} for name in known_backends()}
     cfg = load_config(HwInterfaceConfig, values, section=section)

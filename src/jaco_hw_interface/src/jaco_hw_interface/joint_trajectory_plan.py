@@ -4,6 +4,9 @@ from typing import Sequence, Tuple
 import numpy as np
 
 from jaco_hw_interface.robot_hw import CommandError
+from jaco_hw_interface.robot_limits import JointLimits
+
+SPEED_TOLERANCE = 1e-6  # [-] relative: a segment planned at exactly the velocity limit is not refused
 
 
 class JointTrajectoryPlan:
@@ -36,6 +39,21 @@ class JointTrajectoryPlan:
     def goal(self) -> np.ndarray:
         """The last point's positions."""
         return self._positions[-1].copy()
+
+    def require_within(self, limits: JointLimits) -> None:
+        """Raise CommandError naming the joint, its limit and the value when a point is outside the position limits
+        or a segment (the first from the start position) needs more than a joint's velocity limit [rad/s]."""
+        for i, p in enumerate(self._positions[1:]):
+            outside = limits.outside(p)
+            if outside:
+                raise CommandError(f"trajectory point {i} refused: {outside} (the joint's limits)")
+        speeds = np.abs(np.diff(self._positions, axis=0)) / np.diff(self._times)[:, None]
+        excess = speeds / limits.velocity
+        segment, joint = np.unravel_index(int(np.argmax(excess)), excess.shape)
+        if excess[segment, joint] > 1.0 + SPEED_TOLERANCE:
+            raise CommandError(f"trajectory refused: reaching point {segment} needs "
+                               f"{speeds[segment, joint]:.4g} rad/s on {limits.names[joint]}, its velocity limit is "
+                               f"{limits.velocity[joint]:g} rad/s")
 
     def done(self, time: float) -> bool:
         return time >= self.end_time

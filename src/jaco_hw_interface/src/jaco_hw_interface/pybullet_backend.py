@@ -1,6 +1,15 @@
 """The simulation backend: any arm's URDF in PyBullet, velocity-controlled under the URDF's effort and velocity
 limits, physics stepped at its own fixed rate up to the time each ``read`` is given, on a table with an object to
-grasp."""
+grasp.
+
+What the simulated arm does stays within the URDF velocity limits whatever pushes it: the velocity motors' target
+moves linearly from the previous command to the new one over the period (no step in the target; a zero target
+holds the position where the stop ended, as a velocity motor at zero creeps under load), and after every
+physics step a joint that moved or moves faster than its limit (driven back by a contact, or by another joint's
+reaction torque beyond its motor's effort) is set back to the limit, as a geared actuator that cannot be
+back-driven would be. The state of
+each ``read`` is interpolated between the two physics steps around its time, so /joint_states positions belong to
+their stamps (no 1.25x finite-difference speeds from 2 or 3 steps per 10 ms)."""
 import math
 import os
 import tempfile
@@ -10,12 +19,13 @@ from typing import Dict, List
 import numpy as np
 
 from jaco_hand_teleop.config_loading import param
-from jaco_hand_teleop.errors import HardwareError
+from jaco_hand_teleop.errors import ConfigError, HardwareError
 from jaco_hw_interface.backend_registry import register_backend
 from jaco_hw_interface.jaco_defaults import KINOVA_HOME
 from jaco_hw_interface.pybullet_scene import SceneBodies, build_scene
 from jaco_hw_interface.robot_hw import RobotHW, SceneObject
 
+HOLD_GAIN = 0.1  # [-] PyBullet's position motor holding a stopped arm: share of the position error corrected per step
 MAX_CATCH_UP = 0.25  # [s] of physics stepped at most per read, so a stalled loop does not freeze in catch-up
 
 
@@ -39,7 +49,7 @@ class PyBulletConfig:
 
 @register_backend("pybullet")
 class PyBulletBackend(RobotHW):
-    """Simulated arm. ``read(time)`` advances physics to ``time`` [s] (the first read starts the clock), so
+    """Simulated arm. ``read(time)`` advances physics to ``time`` [s] (from the time given to ``init``), so
     the simulation follows whatever clock the loop uses, wall or simulated."""
 
     Config = PyBulletConfig
@@ -49,6 +59,15 @@ class PyBulletBackend(RobotHW):
         from pybullet_utils.bullet_client import BulletClient
         self.config = config
         self._pybullet_error = pybullet.error
+        if config.gui and not os.environ.get("DISPLAY"):  # PyBullet's GUI would exit the process
+            raise ConfigError("pybullet.gui: true but there is no display: set pybullet/gui false or DISPLAY")
+        start = config.initial_position
+        if len(start) != self.limits.arm.count:
+            raise ConfigError(f"pybullet.initial_position has {len(start)} values, the arm has "
+                              f"{self.limits.arm.count} joints")
+        outside = self.limits.arm.outside(start)
+        if outside:
+            raise ConfigError(f"pybullet.initial_position: {outside} (the URDF's limits)")
         try:
             self.client = BulletClient(connection_mode=pybullet.GUI if config.gui else pybullet.DIRECT)
         except Exception as exc:  # pybullet raises bare errors (e.g. no display for the GUI)
@@ -72,9 +91,6 @@ class PyBulletBackend(RobotHW):
         self.finger_ids = [index[name] for name in self.limits.fingers.names]
         self.arm_effort = self._efforts(self.limits.arm.effort)
         self.finger_effort = self._efforts(self.limits.fingers.effort)
-        start = config.initial_position
-        if len(start) != self.limits.arm.count:
-            raise HardwareError(f"initial_position has {len(start)} values, the arm has {self.limits.arm.count}")
         for joint, q in zip(self.arm_ids, start):
             self.client.resetJointState(self.robot, joint, float(q))
         for joint, q in zip(self.finger_ids, self.limits.fingers.lower):
@@ -82,8 +98,14 @@ class PyBulletBackend(RobotHW):
         for link in self.finger_ids:
             self.client.changeDynamics(self.robot, link, lateralFriction=config.friction)
         self.scene = self._scene() if config.table else None
-        self.sim_time = None
+        self.sim_time = float(time)  # [s] physics time: read(time) steps it to time (or one step past it)
         self.steps = 0
+        self.clamps = 0  # physics steps in which a joint was slowed to its velocity limit
+        self._target = np.zeros(self.limits.arm.count)       # [rad/s] motor target at the end of the ramp
+        self._ramp_start = np.zeros(self.limits.arm.count)   # [rad/s] motor target at the start of the ramp
+        self._ramp = (0.0, 0.0)                              # [s] (start, duration) of the ramp in physics time
+        self._before, self._after = None, self._joint_states()  # joint states one step before / at sim_time
+        self._hold = None  # [rad] where the arm is held while its target velocity is zero
         self.write(time, 0.0)  # hold still until the first real command
         self.read(time, 0.0)
 
@@ -112,31 +134,77 @@ class PyBulletBackend(RobotHW):
         except self._pybullet_error as exc:  # e.g. the GUI window was closed
             raise HardwareError(f"PyBullet: {exc}") from None
 
+    def _joint_states(self) -> np.ndarray:
+        """(position, velocity, effort) x (arm joints then fingers) of the current physics step."""
+        states = self.client.getJointStates(self.robot, self.arm_ids + self.finger_ids)
+        return np.array([[j[k] for j in states] for k in (0, 1, 3)])
+
+    def _step(self) -> None:
+        """One physics step with the motor target on its ramp, then the velocity limits held."""
+        start, duration = self._ramp
+        progress = 1.0 if duration <= 0 else float(np.clip((self.sim_time + self.dt - start) / duration, 0.0, 1.0))
+        target = self._ramp_start + (self._target - self._ramp_start) * progress
+        arm = len(self.arm_ids)
+        if np.any(target != 0.0):
+            self._hold = None
+            self.client.setJointMotorControlArray(self.robot, self.arm_ids, self.client.VELOCITY_CONTROL,
+                                                  targetVelocities=[float(v) for v in target],
+                                                  forces=self.arm_effort)
+        else:  # stopped: hold where the stop ended (a velocity motor at zero creeps under load)
+            if self._hold is None:
+                self._hold = self._after[0, :arm].copy()
+            self.client.setJointMotorControlArray(self.robot, self.arm_ids, self.client.POSITION_CONTROL,
+                                                  targetPositions=[float(q) for q in self._hold],
+                                                  targetVelocities=[0.0] * arm, forces=self.arm_effort,
+                                                  positionGains=[HOLD_GAIN] * arm, velocityGains=[1.0] * arm)
+        self.client.stepSimulation()
+        self.sim_time += self.dt
+        self.steps += 1
+        states = self._joint_states()
+        arm, limit = len(self.arm_ids), self.limits.arm.velocity
+        previous = self._after[0, :arm]
+        # a contact's penetration recovery moves positions without a velocity: bound the step's motion too
+        position = np.clip(states[0, :arm], previous - limit * self.dt, previous + limit * self.dt)
+        velocity = np.clip(states[1, :arm], -limit, limit)
+        fast = (position != states[0, :arm]) | (velocity != states[1, :arm])
+        if np.any(fast):
+            self.clamps += 1
+            for i in np.flatnonzero(fast):
+                self.client.resetJointState(self.robot, self.arm_ids[i], float(position[i]), float(velocity[i]))
+            states[0, :arm], states[1, :arm] = position, velocity
+        self._before, self._after = self._after, states
+
     def _step_and_read(self, time: float) -> None:
-        if self.sim_time is None:
-            self.sim_time = float(time)
-        steps = min(int(math.floor((time - self.sim_time) / self.dt + 1e-9)), int(MAX_CATCH_UP / self.dt))
-        for _ in range(max(steps, 0)):
-            self.client.stepSimulation()
-        self.steps += max(steps, 0)
-        self.sim_time = max(self.sim_time + max(steps, 0) * self.dt, float(time) - MAX_CATCH_UP)
-        arm = self.client.getJointStates(self.robot, self.arm_ids)
-        fingers = self.client.getJointStates(self.robot, self.finger_ids)
+        time = float(time)
+        if time - self.sim_time > MAX_CATCH_UP:  # a stalled loop: skip ahead instead of freezing in catch-up
+            self.sim_time = time - MAX_CATCH_UP
+        while self.sim_time < time - 1e-9:  # until the physics is at or just past ``time``
+            self._step()
+        if self._before is None or time >= self.sim_time:
+            now = self._after
+        else:  # interpolated between the step before and the step at sim_time
+            w = np.clip((time - (self.sim_time - self.dt)) / self.dt, 0.0, 1.0)
+            now = self._before + w * (self._after - self._before)
+        arm = len(self.arm_ids)
         s = self.state
-        s.arm_position, s.arm_velocity, s.arm_effort = (np.array([j[k] for j in arm]) for k in (0, 1, 3))
-        s.finger_position, s.finger_velocity, s.finger_effort = (np.array([j[k] for j in fingers]) for k in (0, 1, 3))
-        s.stamp = float(time)
+        s.arm_position, s.arm_velocity, s.arm_effort = now[0, :arm], now[1, :arm], now[2, :arm]
+        s.finger_position, s.finger_velocity, s.finger_effort = now[0, arm:], now[1, arm:], now[2, arm:]
+        s.stamp = time
 
     def write(self, time: float, period: float) -> None:
         try:
-            self._send_motor_commands()
+            self._send_motor_commands(time, period)
         except self._pybullet_error as exc:
             raise HardwareError(f"PyBullet: {exc}") from None
 
-    def _send_motor_commands(self) -> None:
-        self.client.setJointMotorControlArray(self.robot, self.arm_ids, self.client.VELOCITY_CONTROL,
-                                              targetVelocities=[float(v) for v in self.command.velocity],
-                                              forces=self.arm_effort)
+    def _send_motor_commands(self, time: float, period: float) -> None:
+        """The arm's motor target ramps from where it is to the command between ``time`` and the next write,
+        ``period`` [s] later (0: at once), so consecutive commands give a target without steps."""
+        start, duration = self._ramp
+        progress = 1.0 if duration <= 0 else float(np.clip((self.sim_time - start) / duration, 0.0, 1.0))
+        self._ramp_start = self._ramp_start + (self._target - self._ramp_start) * progress
+        self._target = np.array(self.command.velocity, float)
+        self._ramp = (float(time), float(period))  # applied by each physics step
         targets = self.limits.finger_positions(self.command.gripper)
         for joint, target, effort, speed in zip(self.finger_ids, targets, self.finger_effort,
                                                 self.limits.fingers.velocity):
@@ -156,4 +224,4 @@ class PyBulletBackend(RobotHW):
 
     def diagnostics(self) -> Dict[str, str]:
         return {"physics rate [Hz]": f"{self.config.physics_rate:g}", "physics steps": str(self.steps),
-                "physics time [s]": f"{(self.sim_time or 0.0):.3f}"}
+                "physics time [s]": f"{(self.sim_time or 0.0):.3f}", "velocity clamps": str(self.clamps)}

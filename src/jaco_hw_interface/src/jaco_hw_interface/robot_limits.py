@@ -42,6 +42,14 @@ class JointLimits:
     def count(self) -> int:
         return len(self.names)
 
+    def outside(self, positions: Sequence[float]) -> str:
+        """"" when every one of ``positions`` [rad | m] (this group's order) is within its limits, else the first
+        that is not, as "<joint> = <value> is outside [<lower>, <upper>]"."""
+        for name, value, low, high in zip(self.names, positions, self.lower, self.upper):
+            if not low <= value <= high:
+                return f"{name} = {value:g} is outside [{low:g}, {high:g}]"
+        return ""
+
 
 @dataclass(frozen=True)
 class RobotLimits:
