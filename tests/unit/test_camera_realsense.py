@@ -72,3 +72,12 @@ def test_recording_of_another_size_keeps_its_intrinsics(tmp_path):
     got = frames[-1].intrinsics
     assert (got.width, got.height) == (848, 480) and int(np.median(frames[-1].depth_mm)) == 4000
     np.testing.assert_allclose([got.fx, got.fy, got.cx, got.cy], [k.fx, k.fy, k.cx, k.cy], rtol=1e-6)  # float32
+
+
+def test_a_bgr_colour_stream_is_published_as_rgb(tmp_path):
+    rgb = np.zeros((480, 640, 3), np.uint8)
+    rgb[..., 0] = 200   # red
+    write_recording(str(tmp_path / "bgr.db3"), [(np.full((480, 640), 900, np.uint16), rgb)] * 4, KINECT_V1_DEPTH,
+                    0.001, 30, color_format="bgr8")
+    _, frames = _play(tmp_path / "bgr.db3")
+    assert frames and np.array_equal(frames[-1].rgb, rgb)

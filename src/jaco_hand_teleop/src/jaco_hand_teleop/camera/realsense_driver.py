@@ -95,10 +95,20 @@ class RealSense:
         color = frames.get_color_frame() if self.has_color and self.cfg.publish_rgb else None
         return RealSenseFrame(
             depth_mm=depth_units_to_mm(np.asanyarray(depth.get_data()), self.depth_scale),
-            rgb=np.asanyarray(color.get_data()).copy() if color else None,
+            rgb=self._rgb(color) if color else None,
             intrinsics=intrinsics_of(depth.get_profile()),
             rgb_intrinsics=intrinsics_of(color.get_profile()) if color else None,
             device_time=depth.get_timestamp() * 1e-3)
+
+    def _rgb(self, color) -> Optional[np.ndarray]:
+        """uint8 HxWx3 RGB of a colour frame: rgb8 as it is, bgr8 reversed; other formats (a recording's YUYV,
+        RAW16) None."""
+        fmt, pixels = color.get_profile().format(), np.asanyarray(color.get_data())
+        if fmt == self.rs.format.rgb8:
+            return pixels.copy()
+        if fmt == self.rs.format.bgr8:
+            return np.ascontiguousarray(pixels[..., ::-1])
+        return None
 
     def stop(self) -> None:
         try:

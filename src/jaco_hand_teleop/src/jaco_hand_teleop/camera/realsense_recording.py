@@ -27,17 +27,20 @@ def _frame(rs, pixels: np.ndarray, bpp: int, number: int, stamp_ms: float, profi
 
 
 def write_recording(path: str, frames: Iterable[Tuple[np.ndarray, Optional[np.ndarray]]], intrinsics: CameraIntrinsics,
-                    depth_scale: float, fps: int, rs=None) -> int:
+                    depth_scale: float, fps: int, color_format: str = "rgb8", rs=None) -> int:
     """Record ``frames`` (raw depth uint16 HxW in units of ``depth_scale`` [m], rgb uint8 HxWx3 or None) at
     ``fps`` [Hz] into ``path``, depth and colour from one camera (identity extrinsics, ``intrinsics`` [px]).
     Takes the recording's duration: the recorder stamps each frame when it arrives, and playback keeps those
-    times. Returns the number of frames written."""
+    times. ``color_format``: rgb8 or bgr8 (the colour stream's byte order; ``rgb`` is RGB either way). Returns the
+    number of frames written."""
     if rs is None:
         import pyrealsense2 as rs
     device = rs.software_device()
     depth_sensor, color_sensor = device.add_sensor("Depth"), device.add_sensor("Color")
     depth_profile = depth_sensor.add_video_stream(_stream(rs, rs.stream.depth, 0, intrinsics, fps, 2, rs.format.z16))
-    color_profile = color_sensor.add_video_stream(_stream(rs, rs.stream.color, 1, intrinsics, fps, 3, rs.format.rgb8))
+    color_profile = color_sensor.add_video_stream(_stream(rs, rs.stream.color, 1, intrinsics, fps, 3,
+                                                          getattr(rs.format, color_format)))
+    channel_order = slice(None, None, -1) if color_format == "bgr8" else slice(None)
     depth_sensor.add_read_only_option(rs.option.depth_units, float(depth_scale))
     same_place = rs.extrinsics()
     same_place.rotation, same_place.translation = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 0.0]
@@ -53,8 +56,8 @@ def write_recording(path: str, frames: Iterable[Tuple[np.ndarray, Optional[np.nd
     for count, (depth, rgb) in enumerate(frames, 1):
         stamp = (count - 1) * 1000.0 / fps
         depth_sensor.on_video_frame(_frame(rs, np.asarray(depth, np.uint16), 2, count, stamp, depth_profile))
-        color_sensor.on_video_frame(_frame(rs, blank if rgb is None else np.asarray(rgb, np.uint8), 3, count, stamp,
-                                           color_profile))
+        color = blank if rgb is None else np.ascontiguousarray(np.asarray(rgb, np.uint8)[..., channel_order])
+        color_sensor.on_video_frame(_frame(rs, color, 3, count, stamp, color_profile))
         while queue.poll_for_frame():
             pass
         time.sleep(max(0.0, start + count / fps - time.monotonic()))  # the recorder stamps frames on arrival
