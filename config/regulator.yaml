@@ -18,7 +18,20 @@ regulator:
   # the camera_mount node from config/camera_mount.yaml for the project's own cameras); none = the arm stays stopped
   motion_scale: 0.5              # [1] tool displacement per palm displacement
   # --- hand input
-  hand_timeout: 0.1              # [s] older observations stop the arm (about 3 camera frames)
+  hand_period_range: [0.01, 0.1] # [s] floor and ceiling of the camera's period, measured as the median of the
+                                 # last 30 arrival intervals of /hand (the ceiling until 3 are measured)
+  hand_gap_periods: 1.25         # [periods] input older than this slows the arm to a stop, keeping the
+                                 # engagement: tracking resumes with the next observation (42 ms at 30 Hz)
+  hand_lost_periods: 6.0         # [periods] input older than this is a loss: state hand_lost (200 ms at 30 Hz)
+  hand_stamp_tolerance: 0.5      # [s] |arrival - stamp| beyond this is refused (clocks unsynchronised, or the
+                                 # image is that old); ages use the arrival time, so a smaller offset is harmless
+  hand_depth_range: [0.2, 5.0]   # [m] palm depth (optical z) outside this is refused (the camera's range)
+  hand_max_off_axis: [0.8, 0.65] # [rad] palm angle off the optical axis, horizontal and vertical, beyond which
+                                 # it is refused (half the field of view + margin; Kinect v1 0.50/0.38, D435 0.76/0.51)
+  hand_max_speed: 3.0            # [m/s] a palm jump faster than this between two observations is refused ...
+  hand_position_noise: 0.03      # [m] ... beyond this allowance for detection jitter
+  quaternion_tolerance: 0.05     # [1] a palm orientation claimed (orientation_confidence >= the threshold below)
+                                 # with | |q| - 1 | above this is refused
   joint_state_timeout: 0.1       # [s] older joint states stop the arm
   min_confidence: 0.3            # [0..1] observations less sure to be a hand count as "no hand"
   orientation_min_confidence: 0.5  # [0..1] palm orientation used only above this
@@ -42,7 +55,9 @@ regulator:
   # --- limits
   tool_speed_cap: 0.15           # [m/s] tool linear speed (the Jaco's top speed; at most 0.25)
   tool_angular_speed_cap: 1.0    # [rad/s] tool angular speed
-  joint_acceleration_limit: 2.0  # [rad/s^2] per joint; also the deceleration of every stop
+  joint_acceleration_limit: 2.0  # [rad/s^2] per joint, speeding up and slowing down while engaged
+  stop_deceleration: 12.0        # [rad/s^2] per joint, every stop (input lost, late or refused, stall; IEC 60204-1
+                                 # category 2). Keep it at or below hw_interface's acceleration_limit (15)
   joint_velocity_fraction: 1.0   # [0..1] of the URDF velocity limits
   joint_limit_margin: 0.05       # [rad] no joint comes closer than this to a limit; on top, a joint moving outwards
                                  # keeps the room it needs to stop at joint_acceleration_limit (grows with speed)

@@ -1,6 +1,7 @@
 """The regulator step in closed loop with an ideal joint integrator: sign convention, engage and clutch, stops,
 NaN safety, speed cap, gripper, joystick, 3-DOF arms and the config file."""
 import os
+import weakref
 
 import numpy as np
 import pytest
@@ -18,6 +19,8 @@ from jaco_hand_teleop.msg import TeleopStatus
 REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 DT = 0.01
 PALM0 = np.array([0.0, 0.0, 0.8])   # [m, optical frame] hand 0.8 m in front of the camera
+HAND_SPEED = 1.0                    # [m/s] the test hand moves to each new position at this speed (no hand jumps)
+_hand_at = weakref.WeakKeyDictionary()   # regulator -> where run() last put the test hand
 
 
 def mounted_regulator(chain, cfg):
@@ -41,10 +44,16 @@ def jaco():
 
 
 def run(chain, reg, q, palm_of_t, t0, t1, **kw):
-    """Integrate q with the regulator's command from t0 to t1 [s]; returns (q, outputs)."""
+    """Integrate q with the regulator's command from t0 to t1 [s], the hand moving towards ``palm_of_t`` at up to
+    ``HAND_SPEED``; returns (q, outputs)."""
     outputs = []
     for t in np.arange(t0, t1, DT):
-        out = reg.step(q, hand(t, palm_of_t(t), **kw), t)
+        wanted = np.asarray(palm_of_t(t), float)
+        at = _hand_at.get(reg, wanted)
+        step = wanted - at
+        palm = at + step * min(1.0, HAND_SPEED * DT / max(float(np.linalg.norm(step)), 1e-12))
+        _hand_at[reg] = palm
+        out = reg.step(q, hand(t, palm, **kw), t)
         outputs.append(out)
         q = q + out.joint_velocity * DT
     return q, outputs
@@ -90,25 +99,34 @@ def test_engage_needs_a_still_hand_for_the_dwell_time(jaco):
     assert first * DT == pytest.approx(0.5, abs=0.15)   # dwell 0.5 s (+ filter settling of the moving hand)
 
 
-def test_stale_input_stops_the_arm_with_a_controlled_deceleration(jaco):
+def test_stale_input_slows_at_a_gap_and_is_a_loss_later(jaco):
+    """The detector stops (the same observation keeps coming every 10 ms before): beyond the gap (1.25 camera
+    periods) the arm decelerates at stop_deceleration while the state stays tracking; beyond the loss time
+    (6 periods) the state is hand_lost."""
     reg, q = engaged(jaco)
     q, outs = run(jaco, reg, q, lambda t: PALM0 + [-0.2, 0.0, 0.0], 0.7, 0.9)
     moving = outs[-1].joint_velocity
     assert np.linalg.norm(moving) > 0.05
-    last_stamp, cfg = 0.89, reg.config
-    speeds, states = [], []
-    for t in np.arange(0.9, 1.5, DT):      # the detector stops: the same observation keeps coming
+    last_stamp, cfg = np.arange(0.7, 0.9, DT)[-1], reg.config   # the last observation run() gave
+    speeds, states, messages = [], [], []
+    for t in np.arange(0.9, 1.5, DT):
         out = reg.step(q, hand(last_stamp, PALM0 + [-0.2, 0.0, 0.0]), t)
         q = q + out.joint_velocity * DT
         speeds.append(np.max(np.abs(out.joint_velocity)))
         states.append(out.state)
+        messages.append(out.message)
     ages = np.arange(0.9, 1.5, DT) - last_stamp
-    stale = ages > cfg.hand_timeout + 1e-9
+    gap, lost = 1.25 * DT, 6 * DT                      # the observations came every 10 ms (the period's floor)
+    late = ages > gap + 1e-9
+    stale = ages > lost + 1e-9
+    assert all(s == TeleopState.TRACKING and "slowing" in m
+               for s, m, a in zip(states, messages, ages) if gap + 1e-9 < a <= lost)
     assert all(s == TeleopState.HAND_LOST for s in np.array(states)[stale])
-    stale_speeds = np.array(speeds)[stale]
-    assert np.all(np.diff(stale_speeds) <= 1e-12)                    # decelerating, never speeding up
-    stop_time = max(speeds) / cfg.joint_acceleration_limit     # from the fastest joint at its fastest
-    assert np.all(stale_speeds[ages[stale] > cfg.hand_timeout + stop_time + DT] == 0.0)
+    assert len(set(np.array(messages)[stale])) == 1        # one message while lost: no status per cycle
+    late_speeds = np.array(speeds)[late]
+    assert np.all(np.diff(late_speeds) <= 1e-12)                     # decelerating, never speeding up
+    stop_time = max(speeds) / cfg.stop_deceleration            # from the fastest joint at its fastest
+    assert np.all(late_speeds[ages[late] > gap + stop_time + DT] == 0.0)
 
 
 @pytest.mark.parametrize("bad", ["hand_nan", "hand_inf_stamp", "q_nan", "now_nan", "q_missing"])

@@ -12,3 +12,6 @@ uint8 state
 string state_name                # the state as text, e.g. "tracking"
 string message                   # human-readable explanation
 float32 manipulability           # condition-number based measure in [0..1], 1 = far from singularity
+float32 input_age                # [s] since the last usable /hand arrived (NaN = none yet); slowing from 1.25 camera periods
+float32 hand_latency             # [s] arrival of the latest /hand - its image stamp (includes a clock offset between hosts)
+float32 loop_latency             # [s] this cycle's command published after its scheduled time (timer lag + step)

@@ -31,11 +31,13 @@ def to_msg(obs: HandObservation, frame_id: str, stamp: Optional[genpy.Time] = No
     return msg
 
 
-def from_msg(msg: HandObservationMsg) -> HandObservation:
-    """Core observation for ``msg`` (frame: the message's header.frame_id, which the caller checks)."""
+def from_msg(msg: HandObservationMsg, received: Optional[float] = None) -> HandObservation:
+    """Core observation for ``msg`` (frame: the message's header.frame_id, which the caller checks), which arrived
+    at local time ``received`` [s] (None = unknown)."""
     p, q = msg.palm.position, msg.palm.orientation
     return HandObservation(
         stamp=msg.header.stamp.to_sec(), present=bool(msg.present),
         position=np.array([p.x, p.y, p.z], float), orientation=np.array([q.x, q.y, q.z, q.w], float),
         orientation_confidence=float(msg.orientation_confidence), is_open=bool(msg.open),
-        open_confidence=float(msg.open_confidence), confidence=float(msg.confidence), u=int(msg.u), v=int(msg.v))
+        open_confidence=float(msg.open_confidence), confidence=float(msg.confidence), u=int(msg.u), v=int(msg.v),
+        received=received)

@@ -1,5 +1,6 @@
 """The detected hand, as the core sees it (the pure twin of ``jaco_hand_teleop/HandObservation``)."""
 from dataclasses import dataclass, field
+from typing import Optional
 
 import numpy as np
 
@@ -25,6 +26,7 @@ class HandObservation:
     confidence: float = 0.0            # [0..1] that this is a hand at all
     u: int = 0                         # palm centre column [px]
     v: int = 0                         # palm centre row [px]
+    received: Optional[float] = None   # [s] local time it arrived at the consumer (None = unknown: use stamp)
 
     @staticmethod
     def absent(stamp: float) -> "HandObservation":
@@ -34,5 +36,6 @@ class HandObservation:
     def is_finite(self) -> bool:
         """True when every numeric field is finite (a NaN anywhere makes the observation unusable)."""
         values = np.concatenate([np.asarray(self.position, float).ravel(), np.asarray(self.orientation, float).ravel(),
-                                 [self.stamp, self.orientation_confidence, self.open_confidence, self.confidence]])
+                                 [self.stamp, self.orientation_confidence, self.open_confidence, self.confidence,
+                                  0.0 if self.received is None else self.received]])
         return bool(np.all(np.isfinite(values)))

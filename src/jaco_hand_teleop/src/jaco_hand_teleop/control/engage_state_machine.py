@@ -1,7 +1,8 @@
 """Engage and clutch (thesis 2.1): the hand must hold still for a dwell time before the session engages; losing
 the hand for longer than ``reacquire_time``, or moving it farther than ``disengage_distance`` from where it
 engaged, disengages. Re-engaging re-centres, so the user can re-clutch at the edge of the camera's view. A hand
-that comes back within ``reacquire_time`` (a dropped frame, a late observation) resumes the same engagement."""
+that comes back within ``reacquire_time`` (a dropped frame, a late observation) resumes the same engagement;
+after :meth:`drop` (implausible input) it never does."""
 import enum
 from typing import Optional
 
@@ -29,6 +30,14 @@ class EngageStateMachine:
         self._anchor: Optional[np.ndarray] = None
         self._since = 0.0
         self._lost_since: Optional[float] = None   # [s] when an engaged hand went missing; None = not resumable
+
+    def drop(self) -> None:
+        """Disengage for good (implausible input: nothing to resume): the next hand must engage afresh."""
+        if self.phase in (EngagePhase.ENGAGED, EngagePhase.LOST):
+            self.phase = EngagePhase.LOST
+        else:
+            self.phase = EngagePhase.IDLE
+        self._lost_since = None
 
     def update(self, palm: Optional[np.ndarray], now: float) -> bool:
         """``palm`` [m] (any fixed frame) or None when no usable hand; ``now`` [s]. True on the step that engages."""

@@ -3,7 +3,8 @@ command, gripper command and status. Pure: no rospy, time is passed in, the arm 
 :class:`~jaco_hand_teleop.kinematic_chain.KinematicChain` API (fk, jacobian, lower, upper, velocity_limits, dof).
 
 Every path that is not "engaged with good input" ends in :meth:`Regulator._stop`: a controlled deceleration at
-``joint_acceleration_limit`` to zero. The output never contains NaN."""
+``stop_deceleration`` to zero (IEC 60204-1 stop category 2). After a stop or a stall the command restarts from
+the arm's measured velocity. The output never contains NaN."""
 from dataclasses import dataclass
 from typing import Optional, Tuple
 
@@ -14,6 +15,8 @@ from jaco_hand_teleop.control.camera_mapping import CameraMapping
 from jaco_hand_teleop.control.controllers import make_controller
 from jaco_hand_teleop.control.engage_state_machine import EngagePhase, EngageStateMachine
 from jaco_hand_teleop.control.joystick_speed_law import joystick_velocity
+from jaco_hand_teleop.control.hand_input_timing import HandInputTiming
+from jaco_hand_teleop.control.hand_plausibility import HandPlausibility
 from jaco_hand_teleop.control.motion_limits import cap_speed, limit_acceleration, limit_command, stopping_bounds
 from jaco_hand_teleop.control.one_euro_filter import OneEuroFilter
 from jaco_hand_teleop.control.open_close_hysteresis import OpenCloseHysteresis
@@ -27,6 +30,8 @@ from jaco_hand_teleop.hand_observation import HandObservation
 
 FULL_TASK_DOF = 6
 NOTICEABLY_DAMPED = 0.9   # [1] status SINGULARITY when the damping keeps less than this part of the motion
+STALL_PERIODS = 2.5      # [periods] a step later than this after the previous one: the loop stalled
+ARM_LAG = 0.1            # [s] the measured velocity may trail the command by this much at the acceleration limit
 
 
 @dataclass(frozen=True)
@@ -43,6 +48,16 @@ class RegulatorOutput:
     palm: Optional[np.ndarray] = None           # filtered palm [m, camera frame]
     joystick_centre: Optional[np.ndarray] = None  # dead-zone sphere centre [m, camera frame] (joystick, engaged)
 
+    input_age: float = float("nan")             # [s] since the last usable hand observation arrived (NaN = none)
+    hand_latency: float = float("nan")          # [s] arrival - image stamp of the latest observation (NaN = none)
+
+
+class _Effect:
+    """What an input problem does to the engagement."""
+
+    KEEP = "keep"    # a gap: slow down, stay engaged, resume with the next observation
+    LOSE = "lose"    # a loss: disengage, resumable within reacquire_time
+    DROP = "drop"    # implausible input: disengage, the next hand engages afresh
 
 class Regulator:
     """Holds the regulator's internal state between :meth:`step` calls; :meth:`reset` returns to idle."""
@@ -65,6 +80,8 @@ class Regulator:
         self.engage = EngageStateMachine(config.engage_dwell, config.engage_still_radius, config.disengage_distance,
                                           config.reacquire_time)
         self.reset()
+        self.plausibility = HandPlausibility(config.plausibility_limits())
+        self.timing = HandInputTiming(config.hand_period_range, config.hand_gap_periods, config.hand_lost_periods)
 
     def reset(self) -> None:
         """Forget everything: idle, zero command, no gripper command."""
@@ -73,7 +90,12 @@ class Regulator:
         self.manipulability = 0.0
         self._last_now: Optional[float] = None
         self._had_joint_state = False
-        self._last_stamp: Optional[float] = None
+        self._last_key = None                       # (stamp, received) of the latest observation taken
+        self._verdict = None                        # what that observation was: see _take
+        self._last_good_arrival: Optional[float] = None  # [s] local time the last usable observation arrived
+        self._input_age = self._hand_latency = float("nan")
+        self._measured: Optional[np.ndarray] = None  # [rad/s] this step's measured joint velocity
+        self._resync = False                        # the next motion starts from the measured velocity
         self._palm: Optional[np.ndarray] = None
         self._palm_rotation: Optional[Rotation] = None
         self._tool_at_engage: Optional[np.ndarray] = None
@@ -84,6 +106,8 @@ class Regulator:
         self.orientation_filter.reset()
         self.hysteresis.reset()
 
+        self.plausibility.reset()
+        self.timing.reset()
     def set_camera_pose(self, pose: Optional[np.ndarray], problem: str = "") -> None:
         """The camera's optical frame in the robot base frame (4x4, translation [m]), or None and why it is
         unknown: then a present hand is not followed and the arm stops."""
@@ -91,11 +115,14 @@ class Regulator:
         self._camera_problem = problem or "camera pose unknown"
 
     # ------------------------------------------------------------------ step
-    def step(self, q: Optional[np.ndarray], hand: Optional[HandObservation], now: float) -> RegulatorOutput:
-        """One control cycle at time ``now`` [s] with joint positions ``q`` [rad] (chain order; None = unknown)
-        and the latest hand observation (None = none received yet)."""
+    def step(self, q: Optional[np.ndarray], hand: Optional[HandObservation], now: float,
+             joint_velocity: Optional[np.ndarray] = None) -> RegulatorOutput:
+        """One control cycle at time ``now`` [s] with joint positions ``q`` [rad] (chain order; None = unknown),
+        the latest hand observation (None = none received yet) and the arm's measured ``joint_velocity`` [rad/s]
+        (chain order; None = unknown: then a restart ramps from the previous command)."""
         dt = self._advance_clock(now)
         if q is None:
+        self._take_measured_velocity(joint_velocity)
             if not self._had_joint_state:   # start-up: nothing has moved yet, nothing is wrong yet
                 return self._stop(TeleopState.IDLE, "waiting for the first joint state", dt)
             return self._stop(TeleopState.ERROR, "joint states stopped arriving or are stale", dt)
@@ -106,9 +133,12 @@ class Regulator:
         tool, jac = self.chain.pose_and_jacobian(q)
         self._svd = decompose(task_jacobian(jac, self.position_only, self.ik_settings.orientation_length))
         self.manipulability = manipulability(self._svd[1], self.task_rank)
-        palm, problem = self._read_hand(hand, now)
+        palm, problem, effect = self._read_hand(hand, now)
         if problem is not None:
-            self.engage.update(None, now)
+            if effect == _Effect.DROP:
+                self.engage.drop()
+            elif effect == _Effect.LOSE:
+                self.engage.update(None, now)
             return self._stop(problem[0], problem[1], dt, tool)
         if self.engage.update(palm, now):
             self._on_engage(tool)
@@ -123,48 +153,111 @@ class Regulator:
             twist, target = self._tracking_twist(tool)
         else:
             twist, target = self._joystick_twist(tool), None
-        return self._move(q, jac, twist, dt, tool, target)
+        if self._resync:   # after a stop or a stall: from what the arm does
+            self.command = self._restart_velocity()
+        self._resync = False
+        # speeding up: no more than one period's worth per step, so late or bunched steps on a busy machine do
+        # not add up to more than joint_acceleration_limit in wall time (stops use the full elapsed time)
+        return self._move(q, jac, twist, min(dt, self.period), tool, target)
 
     # ------------------------------------------------------------- pieces
     def _advance_clock(self, now: float) -> float:
-        """Time since the previous step [s], the nominal period on the first step or when time went backwards."""
+        """Time since the previous step [s]; the nominal period on the first step, when time went backwards and
+        after a stall (more than ``STALL_PERIODS`` periods), after which the command restarts from the measured
+        velocity: the arm's hardware watchdog may have stopped it meanwhile."""
         last, self._last_now = self._last_now, float(now)
         if last is None or not np.isfinite(now) or now <= last:
             return self.period
-        return min(now - last, 5.0 * self.period)
+        if now - last > STALL_PERIODS * self.period:
+            self._resync = True
+            return self.period
+        return now - last
+
+    def _take_measured_velocity(self, joint_velocity: Optional[np.ndarray]) -> None:
+        """Keep a usable measured velocity [rad/s]; an arm that does not follow the command (held, blocked, its
+        watchdog stopped it) makes the next motion start from what it does."""
+        measured = None if joint_velocity is None else np.asarray(joint_velocity, float).ravel()
+        if measured is not None and (measured.shape != (self.chain.dof,) or not np.all(np.isfinite(measured))):
+            measured = None
+        self._measured = measured
+        if measured is not None and \
+                np.max(np.abs(self.command - measured)) > ARM_LAG * self.config.joint_acceleration_limit:
+            self._resync = True
 
     def _read_hand(self, hand: Optional[HandObservation], now: float):
-        """(filtered palm [m, camera frame] or None, None) for usable input, else (None, (state, message))."""
-        engaged_before = self.engage.phase in (EngagePhase.ENGAGED, EngagePhase.LOST)
+        """(filtered palm [m, camera frame], None, None) for usable input, else (None, (state, message), effect):
+        a gap (input late or the hand briefly unseen while engaged) keeps the engagement and the state, a loss
+        (no usable input for ``lost_after``) disengages, implausible input drops the engagement."""
+        phase = self.engage.phase
+        engaged_before = phase in (EngagePhase.ENGAGED, EngagePhase.LOST)
         absent_state = TeleopState.HAND_LOST if engaged_before else TeleopState.IDLE
         if hand is None:
-            return None, (absent_state, "no hand observation received yet")
+            return None, (absent_state, "no hand observation received yet"), _Effect.LOSE
         if not hand.is_finite() or not np.isfinite(now):
             self._forget_hand()
-            return None, (TeleopState.ERROR, "hand observation contains NaN or inf")
-        age = now - hand.stamp
-        if abs(age) > self.config.hand_timeout:
+            return None, (TeleopState.ERROR, "hand observation contains NaN or inf"), _Effect.DROP
+        key = (hand.stamp, hand.received)
+        if key != self._last_key:
+            self._last_key, self._verdict = key, self._take(hand)
+        verdict = self._verdict
+        self._input_age = float("nan") if self._last_good_arrival is None else now - self._last_good_arrival
+        age = np.inf if self._last_good_arrival is None else self._input_age
+        if verdict is not None and verdict[1] == _Effect.DROP:
             self._forget_hand()
-            return None, (TeleopState.HAND_LOST, f"hand observation is {age * 1e3:.0f} ms old "
-                                                 f"(timeout {self.config.hand_timeout * 1e3:.0f} ms)")
-        if not hand.present or hand.confidence < self.config.min_confidence:
+            return None, (TeleopState.ERROR, verdict[0]), _Effect.DROP
+        if verdict is not None and phase == EngagePhase.ENGAGED and age <= self.timing.lost_after:
+            return None, (self._mode_state(), f"{verdict[0]}: slowing down"), _Effect.KEEP
+        if verdict is not None:
             self._forget_hand()
-            return None, (absent_state, "no hand in view" if not hand.present else
-                          f"hand confidence {hand.confidence:.2f} below {self.config.min_confidence:.2f}")
+            return None, (absent_state, verdict[0]), _Effect.LOSE
+        if age > self.timing.lost_after:
+            self._forget_hand()
+            period = self.timing.period
+            return None, (absent_state, f"no hand input for {self.timing.lost_after * 1e3:.0f} ms "
+                                        f"({self.timing.lost_periods:g} camera periods of {period * 1e3:.0f} ms)"), \
+                _Effect.LOSE
         if self.mapping is None:
             self._forget_hand()
-            return None, (TeleopState.ERROR, self._camera_problem)
-        if hand.stamp != self._last_stamp:
-            self._last_stamp = hand.stamp
-            self._palm = self.palm_filter(hand.position, hand.stamp)
-            if hand.orientation_confidence >= self.config.orientation_min_confidence:
-                self._palm_rotation = self.orientation_filter(hand.orientation, hand.stamp)
-            self.hysteresis.update(hand.is_open, hand.open_confidence)
-        return self._palm, None
+            return None, (TeleopState.ERROR, self._camera_problem), _Effect.LOSE
+        if age > self.timing.gap_after or self._palm is None:
+            state = {EngagePhase.ENGAGED: self._mode_state(), EngagePhase.ENGAGING: TeleopState.ENGAGING}.get(
+                phase, absent_state)
+            return None, (state, "hand input late: slowing down"), _Effect.KEEP
+        return self._palm, None, None
+
+    def _take(self, hand: HandObservation):
+        """Look at a new observation once: None when it is usable (the filters take it) or much later than usual
+        (its image delayed in the pipeline: it counts as no new input), else (message, effect): no hand (LOSE) or
+        refused (DROP)."""
+        cfg = self.config
+        arrival = hand.stamp if hand.received is None else hand.received
+        self._hand_latency = arrival - hand.stamp
+        if abs(self._hand_latency) > cfg.hand_stamp_tolerance:
+            return (f"hand observation stamp {-self._hand_latency * 1e3:+.0f} ms off its arrival time (tolerance "
+                    f"{cfg.hand_stamp_tolerance * 1e3:.0f} ms: clocks not synchronised?): observation refused",
+                    _Effect.DROP)
+        if self.timing.arrived(arrival, hand.stamp) > self.timing.lost_after:
+            return None
+        if not hand.present or hand.confidence < cfg.min_confidence:
+            return ("no hand in view" if not hand.present else
+                    f"hand confidence {hand.confidence:.2f} below {cfg.min_confidence:.2f}", _Effect.LOSE)
+        refusal = self.plausibility.refusal(hand)
+        if refusal is not None:
+            return refusal, _Effect.DROP
+        self._last_good_arrival = arrival
+        self._palm = self.palm_filter(hand.position, hand.stamp)
+        if hand.orientation_confidence >= cfg.orientation_min_confidence:
+            self._palm_rotation = self.orientation_filter(hand.orientation, hand.stamp)
+        self.hysteresis.update(hand.is_open, hand.open_confidence)
+        return None
+
+    def _mode_state(self) -> TeleopState:
+        """The state of an engaged regulator moving normally."""
+        return TeleopState.TRACKING if self.config.mode == "tracking" else TeleopState.JOYSTICK
 
     def _forget_hand(self) -> None:
         """Drop the filters' history, so the next engage starts from fresh observations."""
-        self._last_stamp, self._palm, self._palm_rotation = None, None, None
+        self._palm, self._palm_rotation = None, None
         self.palm_filter.reset()
         self.orientation_filter.reset()
 
@@ -241,12 +334,23 @@ class Regulator:
 
     def _stop(self, state: TeleopState, message: str, dt: float,
               tool: Optional[np.ndarray] = None) -> RegulatorOutput:
-        """Decelerate to zero at the acceleration limit."""
-        self.command = limit_acceleration(np.zeros(self.chain.dof), self.command,
-                                          self.config.joint_acceleration_limit, dt)
+        """Decelerate every joint in proportion to zero at ``stop_deceleration`` from the restart velocity (an arm
+        its watchdog already slowed is not sped up again); the next motion starts from the restart velocity."""
+        self.command = limit_acceleration(np.zeros(self.chain.dof), self._restart_velocity(),
+                                          self.config.stop_deceleration, dt)
+        self._resync = True
         return self._output(state, message, tool, None)
 
     def _output(self, state: TeleopState, message: str, tool: Optional[np.ndarray],
+    def _restart_velocity(self) -> np.ndarray:
+        """[rad/s] per joint the previous command or the measured velocity, whichever is nearer zero (0 when
+        they disagree in sign): a stalled or held arm restarts from rest, a measurement older than the last
+        deceleration does not speed it up again."""
+        if self._measured is None:
+            return self.command.copy()
+        nearer = np.sign(self.command) * np.minimum(np.abs(self.command), np.abs(self._measured))
+        return np.where(self.command * self._measured > 0.0, nearer, 0.0)
+
                 target: Optional[np.ndarray]) -> RegulatorOutput:
         if not np.all(np.isfinite(self.command)):
             self.command = np.zeros(self.chain.dof)
@@ -254,4 +358,5 @@ class Regulator:
         engaged = self.engage.phase == EngagePhase.ENGAGED
         centre = self.engage.centre if engaged and self.config.mode == "joystick" else None
         return RegulatorOutput(self.command.copy(), self.gripper, state, message, self.manipulability, tool, target,
-                               None if self._palm is None else self._palm.copy(), centre)
+                               None if self._palm is None else self._palm.copy(), centre, self._input_age,
+                               self._hand_latency)
