@@ -1,6 +1,6 @@
 # hw_interface node (jaco_hw_interface): the ros_control-style loop around one backend.
 hw_interface:
-  type: pybullet              # backend: pybullet (simulation) | kinova (the real Jaco over USB)
+  type: pybullet              # backend: pybullet (simulation) | kinova (the real Jaco over USB) | kinova_ros (a running kinova-ros driver)
   rate: 100.0                 # [Hz] read -> write loop; the Jaco needs exactly 100
   watchdog_timeout: 0.05      # [s] a velocity command older than this commands zero (at most 0.5)
   acceleration_limit: 15.0    # [rad/s^2] of every joint's executed command; every stop decelerates at it
@@ -39,3 +39,13 @@ hw_interface:
     init_fingers: false       # InitFingers at start: opens and closes the fingers (drops a held object); once after power-up
     home_on_start: false      # MoveHome at start when the arm is retracted or not initialised (the arm moves); false = refuse to start
     home_timeout: 30.0        # [s] longest wait for the arm to report ready after MoveHome
+  kinova_ros:                 # through a running kinova-ros driver (roslaunch kinova_bringup kinova_robot.launch)
+    prefix: j2n6s300          # kinova-ros robot name: node /<prefix>_driver, joints <prefix>_joint_<i>, <prefix>_joint_finger_<i>
+    state_timeout: 0.25       # [s] a driver joint state older than this is a link fault: arm stopped, no /joint_states (the driver publishes every 0.1 s)
+    start_timeout: 5.0        # [s] wait this long for the driver's first joint state
+    home_on_start: false      # call in/home_arm at start: the arm moves to Kinova's home, the fingers open and close
+    home_timeout: 10.0        # [s] longest wait for in/home_arm to appear
+    finger_closed_angle: 1.3963  # [rad] the driver's finger joint angle when closed (6800 ticks x 80/6800 deg)
+    finger_closed_ticks: 6800.0  # [ticks] finger goal for closed: ~6800 Jaco2, ~5400 Jaco v1
+    finger_goal_step: 0.05    # [-] smallest gripper change (closure 0..1) that sends a finger goal
+    finger_goal_interval: 1.0 # [s] between finger goals (each holds the arm while the fingers move)

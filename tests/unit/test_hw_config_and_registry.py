@@ -19,13 +19,13 @@ CONFIG = os.path.join(os.path.dirname(__file__), "..", "..", "config", "hw_inter
 
 
 def test_builtin_backends_are_registered():
-    assert known_backends() == ("kinova", "pybullet")
+    assert known_backends() == ("kinova", "kinova_ros", "pybullet")
     assert backend_class("pybullet") is PyBulletBackend and backend_class("kinova") is KinovaBackend
 
 
 def test_unknown_backend_lists_the_known_ones():
     with pytest.raises(ConfigError, match="hw_interface.type: unknown hardware backend 'ur5'; known backends are: "
-                                          "kinova, pybullet"):
+                                          "kinova, kinova_ros, pybullet"):
         load_hw_interface_config({"type": "ur5"}, "hw_interface")
 
 

@@ -8,7 +8,8 @@ from typing import Dict, Tuple, Type
 from jaco_hand_teleop.errors import ConfigError
 from jaco_hw_interface.robot_hw import RobotHW
 
-BUILTIN_MODULES = ("jaco_hw_interface.pybullet_backend", "jaco_hw_interface.kinova_backend")
+BUILTIN_MODULES = ("jaco_hw_interface.pybullet_backend", "jaco_hw_interface.kinova_backend",
+                   "jaco_hw_interface.kinova_ros_backend")
 
 _BACKENDS: Dict[str, Type[RobotHW]] = {}
 

@@ -14,7 +14,8 @@ from jaco_hw_interface.robot_hw import RobotHW
 class HwInterfaceConfig:
     """The node's settings; the backend's own parameters live in a sub-mapping named after its ``type``."""
 
-    type: str = param("pybullet", doc="backend: pybullet (simulation) or kinova (the real Jaco over USB)")
+    type: str = param("pybullet", doc="backend: pybullet (simulation), kinova (the real Jaco over USB) or "
+                                      "kinova_ros (through a running kinova-ros driver)")
     rate: float = param(100.0, unit="Hz", low=1.0, high=1000.0, doc="read/write loop rate (the Jaco needs 100)")
     watchdog_timeout: float = param(0.05, unit="s", low=0.0, high=0.5, low_open=True,
                                     doc="a velocity command older than this commands zero")
