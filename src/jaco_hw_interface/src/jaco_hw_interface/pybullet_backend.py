@@ -89,6 +89,7 @@ class PyBulletBackend(RobotHW):
                  for i in range(self.client.getNumJoints(self.robot))}
         self.arm_ids = [index[name] for name in self.limits.arm.names]
         self.finger_ids = [index[name] for name in self.limits.fingers.names]
+        self._joint_ids = self.arm_ids + self.finger_ids
         self.arm_effort = self._efforts(self.limits.arm.effort)
         self.finger_effort = self._efforts(self.limits.fingers.effort)
         for joint, q in zip(self.arm_ids, start):
@@ -106,6 +107,8 @@ class PyBulletBackend(RobotHW):
         self._ramp = (0.0, 0.0)                              # [s] (start, duration) of the ramp in physics time
         self._before, self._after = None, self._joint_states()  # joint states one step before / at sim_time
         self._hold = None  # [rad] where the arm is held while its target velocity is zero
+        self._speed_limit = self.limits.arm.velocity               # [rad/s] held after every physics step
+        self._step_limit = self.limits.arm.velocity * self.dt      # [rad] the most a joint moves in one step
         self.write(time, 0.0)  # hold still until the first real command
         self.read(time, 0.0)
 
@@ -136,41 +139,43 @@ class PyBulletBackend(RobotHW):
 
     def _joint_states(self) -> np.ndarray:
         """(position, velocity, effort) x (arm joints then fingers) of the current physics step."""
-        states = self.client.getJointStates(self.robot, self.arm_ids + self.finger_ids)
-        return np.array([[j[k] for j in states] for k in (0, 1, 3)])
+        states = self.client.getJointStates(self.robot, self._joint_ids)
+        return np.array([(j[0], j[1], j[3]) for j in states]).T
 
     def _step(self) -> None:
-        """One physics step with the motor target on its ramp, then the velocity limits held."""
+        """One physics step with the motor target on its ramp, then the velocity limits held. (Plain float and
+        np.minimum/np.maximum arithmetic: this runs at the physics rate, and np.clip costs ~10 us a call.)"""
         start, duration = self._ramp
-        progress = 1.0 if duration <= 0 else float(np.clip((self.sim_time + self.dt - start) / duration, 0.0, 1.0))
+        progress = 1.0 if duration <= 0 else min(max((self.sim_time + self.dt - start) / duration, 0.0), 1.0)
         target = self._ramp_start + (self._target - self._ramp_start) * progress
         arm = len(self.arm_ids)
-        if np.any(target != 0.0):
+        client = self.client
+        if target.any():
             self._hold = None
-            self.client.setJointMotorControlArray(self.robot, self.arm_ids, self.client.VELOCITY_CONTROL,
-                                                  targetVelocities=[float(v) for v in target],
-                                                  forces=self.arm_effort)
+            client.setJointMotorControlArray(self.robot, self.arm_ids, client.VELOCITY_CONTROL,
+                                             targetVelocities=target.tolist(), forces=self.arm_effort)
         else:  # stopped: hold where the stop ended (a velocity motor at zero creeps under load)
             if self._hold is None:
-                self._hold = self._after[0, :arm].copy()
-            self.client.setJointMotorControlArray(self.robot, self.arm_ids, self.client.POSITION_CONTROL,
-                                                  targetPositions=[float(q) for q in self._hold],
-                                                  targetVelocities=[0.0] * arm, forces=self.arm_effort,
-                                                  positionGains=[HOLD_GAIN] * arm, velocityGains=[1.0] * arm)
-        self.client.stepSimulation()
+                self._hold = self._after[0, :arm].tolist()
+            client.setJointMotorControlArray(self.robot, self.arm_ids, client.POSITION_CONTROL,
+                                             targetPositions=self._hold, targetVelocities=[0.0] * arm,
+                                             forces=self.arm_effort, positionGains=[HOLD_GAIN] * arm,
+                                             velocityGains=[1.0] * arm)
+        client.stepSimulation()
         self.sim_time += self.dt
         self.steps += 1
         states = self._joint_states()
-        arm, limit = len(self.arm_ids), self.limits.arm.velocity
+        measured_position, measured_velocity = states[0, :arm], states[1, :arm]
+        step = self._step_limit
         previous = self._after[0, :arm]
         # a contact's penetration recovery moves positions without a velocity: bound the step's motion too
-        position = np.clip(states[0, :arm], previous - limit * self.dt, previous + limit * self.dt)
-        velocity = np.clip(states[1, :arm], -limit, limit)
-        fast = (position != states[0, :arm]) | (velocity != states[1, :arm])
-        if np.any(fast):
+        position = np.minimum(np.maximum(measured_position, previous - step), previous + step)
+        velocity = np.minimum(np.maximum(measured_velocity, -self._speed_limit), self._speed_limit)
+        fast = (position != measured_position) | (velocity != measured_velocity)
+        if fast.any():
             self.clamps += 1
             for i in np.flatnonzero(fast):
-                self.client.resetJointState(self.robot, self.arm_ids[i], float(position[i]), float(velocity[i]))
+                client.resetJointState(self.robot, self.arm_ids[i], float(position[i]), float(velocity[i]))
             states[0, :arm], states[1, :arm] = position, velocity
         self._before, self._after = self._after, states
 
