@@ -31,6 +31,9 @@ POINT = 0.01  # [s] one velocity point drives the fake this long
 SPEED_TOLERANCE = 0.05  # relative: the points queued at the window's ends (a few of ~170)
 FOLLOW_TOLERANCE = 0.2 * 0.03  # [rad] our /joint_states vs the fake's sample: 30 ms at the fastest joint
 STOP_BOUND = 0.05 + 0.2 / 15.0 + 0.02 + 0.02  # [s] watchdog + deceleration + two periods + transport
+# [rad] the plan ends on our estimate, which misses the points still in flight when a driver sample is taken
+# (speed x transport delay: 0.3 mrad idle, 3 mrad measured with a load average of 15 on 2 cores)
+HOME_TOLERANCE = 0.01
 DEATH_MARGIN = 0.05  # [s] beyond state_timeout for the last /joint_states after the fake is killed
 
 
@@ -119,6 +122,10 @@ class HwKinovaRos(unittest.TestCase):
         print(f"[kinova_ros] our /joint_states vs the fake's samples: worst {worst * 1e3:.2f} mrad "
               f"({len(ours)} of ours, {len(driver)} of the fake's)")
         self.assertLess(worst, FOLLOW_TOLERANCE)
+        gap = np.max(np.diff([r[0] for r in ours]))
+        print(f"[kinova_ros] /joint_states: {len(ours) / (last - start - 0.3):.1f} Hz from the fake's 10 Hz, longest "
+              f"gap {gap * 1e3:.0f} ms (the regulator's joint_state_timeout: 100 ms)")
+        self.assertLess(gap, 0.1)
         return last
 
     def _watchdog(self, last_command):
@@ -140,7 +147,7 @@ class HwKinovaRos(unittest.TestCase):
         error = np.max(np.abs(np.angle(np.exp(1j * (q - self.home)))))
         print(f"[kinova_ros] /hw_interface/home ({duration:.2f} s): the fake ends {error * 1e3:.2f} mrad from home "
               f"(per joint {np.round(np.angle(np.exp(1j * (q - self.home))) * 1e3, 2)} mrad)")
-        self.assertLess(error, 3e-3)
+        self.assertLess(error, HOME_TOLERANCE)
 
     def _gripper(self):
         for _ in range(5):
