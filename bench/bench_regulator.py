@@ -61,8 +61,9 @@ def run(steps: int, condition: str) -> None:
             q, step_times, baseline, states, cpu_step, cpu_base = q0.copy(), [], [], set(), [], []
             for i in range(steps):
                 t = i * DT
-                palm = np.array([0.0, 0.0, 0.8]) + (0.1 * np.array([np.sin(t), np.sin(0.7 * t), 0.5 * np.sin(0.3 * t)])
-                                                    if t > 1.0 else 0.0)
+                ramp = min(max(t - 1.0, 0.0), 1.0)   # the hand starts moving smoothly after the engage dwell
+                palm = np.array([0.0, 0.0, 0.8]) + 0.1 * ramp * np.array([np.sin(t), np.sin(0.7 * t),
+                                                                          0.5 * np.sin(0.3 * t)])
                 obs = HandObservation(stamp=t, present=True, position=palm, confidence=1.0, open_confidence=1.0)
                 c0, t0 = time.thread_time(), time.perf_counter()
                 chain.pose_and_jacobian(q)
