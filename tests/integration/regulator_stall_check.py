@@ -157,6 +157,7 @@ class RegulatorStallAndNan(unittest.TestCase):
             i, j = np.searchsorted(times, t0), np.searchsorted(times, t1) - 1
             return float(np.linalg.norm(self.chain.fk(position[j])[:3, 3] - self.chain.fk(position[i])[:3, 3]))
 
+        stall_rest, nan_rest = rest_after(t_stop, t_cont), rest_after(t_nan, t_nan_end + 1.0)
         resume = window(t_cont, t_nan) | window(t_nan_end, t_end)
         up = np.abs(accel)[resume[:, None] & speeding_up]     # per joint, where that joint speeds up
         worst_resume = float(np.max(up)) if up.size else 0.0
@@ -168,14 +169,14 @@ class RegulatorStallAndNan(unittest.TestCase):
                       "rad/s^2 (hw limit %.1f); SIGSTOP: at rest after %.0f ms, tool %.1f mm; NaN: at rest after "
                       "%.0f ms, tool %.1f mm; joint speed before the stall %.2f rad/s, after the NaN %.2f rad/s; "
                       "states after SIGCONT %s",
-                      worst_resume, accel_limit, worst, stop_limit, 1e3 * rest_after(t_stop, t_cont),
-                      1e3 * tool_travel(t_stop, t_cont), 1e3 * rest_after(t_nan, t_nan_end + 1.0),
-                      1e3 * tool_travel(t_nan, t_nan_end + 1.0), moving_before, moving_after,
+                      worst_resume, accel_limit, worst, stop_limit, 1e3 * stall_rest,
+                      1e3 * tool_travel(t_stop, t_stop + stall_rest), 1e3 * nan_rest,
+                      1e3 * tool_travel(t_nan, t_nan + nan_rest), moving_before, moving_after,
                       sorted(set(states_after_cont)))
         self.assertIn(TeleopStatus.TRACKING, states_after_cont, "no tracking after SIGCONT")
         # both stop (the times are printed: on a busy machine they measure the machine; the unit tests bound them)
-        self.assertLess(rest_after(t_stop, t_cont), RESTS_WITHIN)
-        self.assertLess(rest_after(t_nan, t_nan_end + 1.0), RESTS_WITHIN)
+        self.assertLess(stall_rest, RESTS_WITHIN)
+        self.assertLess(nan_rest, RESTS_WITHIN)
         self.assertLessEqual(worst_resume, SLACK * accel_limit)
         self.assertLessEqual(worst, SLACK * stop_limit)
 
