@@ -44,7 +44,7 @@ hw_interface:
     state_timeout: 0.25       # [s] a driver joint state older than this is a link fault: arm stopped, no /joint_states (the driver publishes every 0.1 s)
     start_timeout: 5.0        # [s] wait this long for the driver's first joint state
     home_on_start: false      # call in/home_arm at start: the arm moves to Kinova's home, the fingers open and close
-    home_timeout: 10.0        # [s] longest wait for in/home_arm to appear
+    home_timeout: 30.0        # [s] longest wait for in/home_arm to appear, and for the arm to rest after it
     finger_closed_angle: 1.3963  # [rad] the driver's finger joint angle when closed (6800 ticks x 80/6800 deg)
     finger_closed_ticks: 6800.0  # [ticks] finger goal for closed: ~6800 Jaco2, ~5400 Jaco v1
     finger_goal_step: 0.05    # [-] smallest gripper change (closure 0..1) that sends a finger goal

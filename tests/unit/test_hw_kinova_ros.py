@@ -94,6 +94,7 @@ class FakeLink:
     """A kinova-ros driver in memory: integrates the deg/s it receives; ``publish`` makes a joint state sample."""
 
     state_topic = "/arm_driver/out/joint_state"
+    home_service = "/arm_driver/in/home_arm"
 
     def __init__(self, prefix, arm_names, finger_names, start=(6.3832, 0.2, -0.1), finger=0.0):
         self.prefix, self.arm_names, self.finger_names = prefix, arm_names, finger_names
@@ -266,6 +267,23 @@ def test_home_on_start_calls_the_driver_and_waits_for_a_state_after_it():
     backend.init(KinovaRosConfig(prefix="arm", home_on_start=True), 0.0)
     assert holder[0].homed == 1
     assert backend.state.arm_position == pytest.approx([4.8, 1.0, -0.5])  # the wrist's raw 2 pi - 0.5 back in range
+
+
+def test_home_on_start_waits_until_the_arm_rests_and_gives_up_after_home_timeout():
+    holder = []
+    clock = Clock()
+
+    def still_moving(seconds):  # the driver returned from in/home_arm but its arm keeps moving
+        clock.now += seconds
+        holder[0].q = holder[0].q + 0.01
+        holder[0].publish(clock.now)
+
+    backend = KinovaRosBackend(test_limits(), TEST_URDF, sleep=still_moving, clock=lambda: clock.now,
+                               link_factory=lambda *a: holder.append(FakeLink(*a)) or holder[0].publish(0.0)
+                               or holder[0])
+    with pytest.raises(HardwareError, match=r"the arm has not come to rest within 3 s after /arm_driver/in/home_arm"):
+        backend.init(KinovaRosConfig(prefix="arm", home_on_start=True, home_timeout=3.0), 0.0)
+    assert clock.now == pytest.approx(3.0, abs=0.03)
 
 
 def test_close_releases_the_link():

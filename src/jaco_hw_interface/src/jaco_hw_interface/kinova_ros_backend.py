@@ -18,7 +18,8 @@ from jaco_hw_interface.kinova_ros_state import (MAX_ACTUATORS, DeadReckoning, Dr
 from jaco_hw_interface.robot_hw import RobotHW
 from jaco_hw_interface.robot_limits import RobotLimits
 
-POLL_INTERVAL = 0.02  # [s] while waiting for the driver's first joint state at start
+POLL_INTERVAL = 0.02  # [s] while waiting for the driver's joint states at start
+REST_TOLERANCE = 1e-3  # [rad] between two driver states: the arm has come to rest after in/home_arm
 
 
 @dataclass(frozen=True)
@@ -29,7 +30,8 @@ class KinovaRosConfig:
     start_timeout: float = param(5.0, unit="s", low=0.0, high=120.0, doc="wait this long for its first joint state")
     home_on_start: bool = param(False, doc="call in/home_arm at start: the arm moves to Kinova's home and the driver "
                                            "initialises the fingers (they open and close)")
-    home_timeout: float = param(10.0, unit="s", low=0.1, high=120.0, doc="longest wait for in/home_arm to appear")
+    home_timeout: float = param(30.0, unit="s", low=0.1, high=120.0,
+                                doc="longest wait for in/home_arm to appear, and for the arm to rest after it")
     finger_closed_angle: float = param(1.3963, unit="rad", low=0.01, high=10.0,
                                        doc="the driver's finger joint angle when closed (6800 ticks x 80/6800 deg)")
     finger_closed_ticks: float = param(6800.0, unit="ticks", low=1.0, high=20000.0,
@@ -74,7 +76,7 @@ class KinovaRosBackend(RobotHW):
         self._wait_for_state(config.start_timeout, "at start")
         if config.home_on_start:
             self.link.home(config.home_timeout)
-            self._wait_for_state(config.start_timeout, "after in/home_arm", newer_than=self.link.latest().arrival)
+            self._wait_for_rest(config.home_timeout)
         self._restart()
         self.read(time, 0.0)
         self.finger_goals = FingerGoalPolicy(config.finger_goal_step, config.finger_goal_interval,
@@ -92,6 +94,22 @@ class KinovaRosBackend(RobotHW):
                                     f"the kinova-ros driver running (roslaunch kinova_bringup kinova_robot.launch "
                                     f"kinova_robotType:={self.config.prefix})?")
             self.sleep(POLL_INTERVAL)
+
+    def _wait_for_rest(self, timeout: float) -> None:
+        """Until two successive driver states differ by less than REST_TOLERANCE (in/home_arm may return while
+        the arm still moves: the driver's MoveHome, then InitFingers)."""
+        start, previous = self.clock(), self.link.latest()
+        while True:
+            self.sleep(POLL_INTERVAL)
+            sample = self.link.latest()
+            if sample is not previous:
+                step = np.abs(np.angle(np.exp(1j * (np.asarray(sample.arm) - previous.arm))))
+                if np.all(step < REST_TOLERANCE) and sample.arrival - previous.arrival <= self.config.state_timeout:
+                    return
+                previous = sample
+            if self.clock() - start >= timeout:
+                raise HardwareError(f"the arm has not come to rest within {timeout:g} s after "
+                                    f"{self.link.home_service} (~kinova_ros/home_timeout)")
 
     def _restart(self) -> None:
         """Forget the previous samples: the next one is mapped afresh into the URDF's ranges."""
