@@ -32,7 +32,8 @@ regulator:
   hand_position_noise: 0.03      # [m] ... beyond this allowance for detection jitter
   quaternion_tolerance: 0.05     # [1] a palm orientation claimed (orientation_confidence >= the threshold below)
                                  # with | |q| - 1 | above this is refused
-  joint_state_timeout: 0.1       # [s] older joint states stop the arm
+  joint_state_timeout: 0.1       # [s] older joint states stop the arm (the state kept: resumes when they come) ...
+  joint_state_lost_after: 0.5    # [s] ... and after this long without fresh ones the state is error
   min_confidence: 0.3            # [0..1] observations less sure to be a hand count as "no hand"
   orientation_min_confidence: 0.5  # [0..1] palm orientation used only above this
   filter_min_cutoff: 1.0         # [Hz] One Euro filter on the palm position: cutoff when still

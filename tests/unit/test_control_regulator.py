@@ -143,17 +143,20 @@ def test_nan_input_never_gives_nan_output(jaco, bad):
         q_in = {"q_nan": np.full(6, np.nan), "q_missing": None}.get(bad, q)
         out = reg.step(q_in, h, np.nan if bad == "now_nan" else t)
         assert np.all(np.isfinite(out.joint_velocity))
-        assert out.state in (TeleopState.ERROR, TeleopState.HAND_LOST)
+        assert out.state in (TeleopState.ERROR, TeleopState.HAND_LOST) or "slowing down" in out.message
     assert not out.joint_velocity.any()   # and it came to a stop
 
 
-def test_missing_joint_state_is_idle_at_start_and_an_error_later(jaco):
+def test_missing_joint_state_is_idle_at_start_a_gap_then_an_error(jaco):
+    """Stale joint states (None) stop the arm; the state says so only after joint_state_lost_after (0.5 s)."""
     reg = mounted_regulator(jaco, load_config(RegulatorConfig, {}))
     out = reg.step(None, hand(0.0), 0.0)
     assert out.state == TeleopState.IDLE and "waiting" in out.message and not out.joint_velocity.any()
     reg, q = engaged(jaco)
-    out = reg.step(None, hand(0.71), 0.71)
-    assert out.state == TeleopState.ERROR and np.all(np.isfinite(out.joint_velocity))
+    outs = [reg.step(None, hand(t), t) for t in np.arange(0.71, 1.3, DT)]
+    gap = [o for o, t in zip(outs, np.arange(0.71, 1.3, DT)) if t - 0.71 <= 0.5 - 1e-9]
+    assert all(o.state == TeleopState.TRACKING and o.message == "joint states late: slowing down" for o in gap)
+    assert outs[-1].state == TeleopState.ERROR and not outs[-1].joint_velocity.any()
 
 
 def test_tool_speed_never_exceeds_the_cap(jaco):

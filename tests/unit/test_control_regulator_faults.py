@@ -284,3 +284,26 @@ def test_an_arm_that_does_not_follow_restarts_from_what_it_does():
         s.t += DT
     accel = reg.config.joint_acceleration_limit
     assert max(np.max(np.abs(c)) for c in commands) <= (ARM_LAG + DT) * accel * (1 + 1e-9)
+
+
+def test_a_joint_state_gap_stops_and_resumes_without_a_state_change():
+    """hw_interface's /joint_states stop for 0.3 s (a busy machine) while the tool moves: the arm stops (the
+    commands decelerate), the state stays tracking, and tracking resumes within the acceleration limit."""
+    s = moving(CHAINS["jaco"])
+    reg, t_gap = s.reg, s.t
+    for _ in range(30):
+        out = reg.step(None, s.camera(s.t, lambda k, obs: obs), s.t, None)
+        s.log.append((s.t, out.joint_velocity, out.state, out.message, s.chain.fk(s.q)[:3, 3]))
+        s.velocity = out.joint_velocity
+        s.q = s.q + out.joint_velocity * DT
+        s.t += DT
+    s.run(s.t + 0.5)
+    after = [e for e in s.log if e[0] >= t_gap]
+    assert {e[2] for e in after} == {TeleopState.TRACKING}
+    assert any(not e[1].any() for e in after)                           # it stopped ...
+    assert np.max(np.abs(after[-1][1])) > 0.1                           # ... and moves again
+    commands = np.array([e[1] for e in after])
+    speeding_up = np.abs(commands[1:]) > np.abs(commands[:-1])
+    assert np.max((np.abs(np.diff(commands, axis=0)) / DT)[speeding_up]) <= \
+        reg.config.joint_acceleration_limit * (1 + 1e-9)
+    assert s.max_acceleration() <= reg.config.stop_deceleration * (1 + 1e-9)

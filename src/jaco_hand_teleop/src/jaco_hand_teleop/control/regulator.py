@@ -14,10 +14,10 @@ from scipy.spatial.transform import Rotation
 from jaco_hand_teleop.control.camera_mapping import CameraMapping
 from jaco_hand_teleop.control.controllers import make_controller
 from jaco_hand_teleop.control.engage_state_machine import EngagePhase, EngageStateMachine
-from jaco_hand_teleop.control.joystick_speed_law import joystick_velocity
 from jaco_hand_teleop.control.hand_input_timing import HandInputTiming
 from jaco_hand_teleop.control.hand_plausibility import HandPlausibility
 from jaco_hand_teleop.control.motion_limits import cap_speed, limit_acceleration, limit_command, stopping_bounds
+from jaco_hand_teleop.control.joystick_speed_law import joystick_velocity
 from jaco_hand_teleop.control.one_euro_filter import OneEuroFilter
 from jaco_hand_teleop.control.open_close_hysteresis import OpenCloseHysteresis
 from jaco_hand_teleop.control.orientation_smoother import OrientationSmoother
@@ -29,10 +29,10 @@ from jaco_hand_teleop.control.velocity_ik import (decompose, manipulability, sol
 from jaco_hand_teleop.hand_observation import HandObservation
 
 FULL_TASK_DOF = 6
-NOTICEABLY_DAMPED = 0.9   # [1] status SINGULARITY when the damping keeps less than this part of the motion
 STALL_PERIODS = 2.5      # [periods] a step later than this after the previous one: the loop stalled
 ARM_LAG = 0.1            # [s] the measured velocity may trail the command by this much at the acceleration limit
 
+NOTICEABLY_DAMPED = 0.9   # [1] status SINGULARITY when the damping keeps less than this part of the motion
 
 @dataclass(frozen=True)
 class RegulatorOutput:
@@ -47,7 +47,6 @@ class RegulatorOutput:
     target_pose: Optional[np.ndarray] = None    # tracking target (tracking mode, engaged)
     palm: Optional[np.ndarray] = None           # filtered palm [m, camera frame]
     joystick_centre: Optional[np.ndarray] = None  # dead-zone sphere centre [m, camera frame] (joystick, engaged)
-
     input_age: float = float("nan")             # [s] since the last usable hand observation arrived (NaN = none)
     hand_latency: float = float("nan")          # [s] arrival - image stamp of the latest observation (NaN = none)
 
@@ -60,6 +59,7 @@ class _Effect:
     DROP = "drop"    # implausible input: disengage, the next hand engages afresh
 
 class Regulator:
+
     """Holds the regulator's internal state between :meth:`step` calls; :meth:`reset` returns to idle."""
 
     def __init__(self, chain, config: RegulatorConfig):
@@ -79,10 +79,10 @@ class Regulator:
         self.hysteresis = OpenCloseHysteresis(config.gripper_switch_frames, config.min_confidence)
         self.engage = EngageStateMachine(config.engage_dwell, config.engage_still_radius, config.disengage_distance,
                                           config.reacquire_time)
-        self.reset()
         self.plausibility = HandPlausibility(config.plausibility_limits())
         self.timing = HandInputTiming(config.hand_period_range, config.hand_gap_periods, config.hand_lost_periods)
 
+        self.reset()
     def reset(self) -> None:
         """Forget everything: idle, zero command, no gripper command."""
         self.command = np.zeros(self.chain.dof)
@@ -91,6 +91,7 @@ class Regulator:
         self._last_now: Optional[float] = None
         self._had_joint_state = False
         self._last_key = None                       # (stamp, received) of the latest observation taken
+        self._q_missing_since: Optional[float] = None   # [s] since when the joint states are stale
         self._verdict = None                        # what that observation was: see _take
         self._last_good_arrival: Optional[float] = None  # [s] local time the last usable observation arrived
         self._input_age = self._hand_latency = float("nan")
@@ -105,10 +106,10 @@ class Regulator:
         self.palm_filter.reset()
         self.orientation_filter.reset()
         self.hysteresis.reset()
-
         self.plausibility.reset()
         self.timing.reset()
     def set_camera_pose(self, pose: Optional[np.ndarray], problem: str = "") -> None:
+
         """The camera's optical frame in the robot base frame (4x4, translation [m]), or None and why it is
         unknown: then a present hand is not followed and the arm stops."""
         self.mapping = None if pose is None else CameraMapping.from_pose(pose, self.config.motion_scale)
@@ -121,12 +122,16 @@ class Regulator:
         the latest hand observation (None = none received yet) and the arm's measured ``joint_velocity`` [rad/s]
         (chain order; None = unknown: then a restart ramps from the previous command)."""
         dt = self._advance_clock(now)
-        if q is None:
         self._take_measured_velocity(joint_velocity)
             if not self._had_joint_state:   # start-up: nothing has moved yet, nothing is wrong yet
+        if q is None:
                 return self._stop(TeleopState.IDLE, "waiting for the first joint state", dt)
             return self._stop(TeleopState.ERROR, "joint states stopped arriving or are stale", dt)
-        self._had_joint_state = True
+            if self._q_missing_since is None:
+                self._q_missing_since = now
+            if now - self._q_missing_since <= self.config.joint_state_lost_after:   # a gap: no state change
+                return self._stop(self._phase_state(), "joint states late: slowing down", dt)
+        self._had_joint_state, self._q_missing_since = True, None
         q = np.asarray(q, float).ravel()
         if q.shape != (self.chain.dof,) or not np.all(np.isfinite(q)):
             return self._stop(TeleopState.ERROR, f"unusable joint state (need {self.chain.dof} finite values)", dt)
@@ -220,9 +225,7 @@ class Regulator:
             self._forget_hand()
             return None, (TeleopState.ERROR, self._camera_problem), _Effect.LOSE
         if age > self.timing.gap_after or self._palm is None:
-            state = {EngagePhase.ENGAGED: self._mode_state(), EngagePhase.ENGAGING: TeleopState.ENGAGING}.get(
-                phase, absent_state)
-            return None, (state, "hand input late: slowing down"), _Effect.KEEP
+            return None, (self._phase_state(), "hand input late: slowing down"), _Effect.KEEP
         return self._palm, None, None
 
     def _take(self, hand: HandObservation):
@@ -256,6 +259,11 @@ class Regulator:
         return TeleopState.TRACKING if self.config.mode == "tracking" else TeleopState.JOYSTICK
 
     def _forget_hand(self) -> None:
+    def _phase_state(self) -> TeleopState:
+        """The state that says where the engagement is (kept through a gap in the input)."""
+        return {EngagePhase.ENGAGED: self._mode_state(), EngagePhase.ENGAGING: TeleopState.ENGAGING,
+                EngagePhase.LOST: TeleopState.HAND_LOST}.get(self.engage.phase, TeleopState.IDLE)
+
         """Drop the filters' history, so the next engage starts from fresh observations."""
         self._palm, self._palm_rotation = None, None
         self.palm_filter.reset()
@@ -341,7 +349,6 @@ class Regulator:
         self._resync = True
         return self._output(state, message, tool, None)
 
-    def _output(self, state: TeleopState, message: str, tool: Optional[np.ndarray],
     def _restart_velocity(self) -> np.ndarray:
         """[rad/s] per joint the previous command or the measured velocity, whichever is nearer zero (0 when
         they disagree in sign): a stalled or held arm restarts from rest, a measurement older than the last
@@ -352,6 +359,7 @@ class Regulator:
         return np.where(self.command * self._measured > 0.0, nearer, 0.0)
 
                 target: Optional[np.ndarray]) -> RegulatorOutput:
+    def _output(self, state: TeleopState, message: str, tool: Optional[np.ndarray],
         if not np.all(np.isfinite(self.command)):
             self.command = np.zeros(self.chain.dof)
             state, message = TeleopState.ERROR, "non-finite command replaced by zero"

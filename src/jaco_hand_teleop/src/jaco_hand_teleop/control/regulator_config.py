@@ -41,6 +41,7 @@ class RegulatorConfig:
     hand_position_noise: float = param(0.03, unit="m", low=0.0, high=1.0)
     quaternion_tolerance: float = param(0.05, unit="1", low=0.0, high=0.5, low_open=True)
     joint_state_timeout: float = param(0.1, unit="s", low=0.0, high=2.0, low_open=True)
+    joint_state_lost_after: float = param(0.5, unit="s", low=0.0, high=10.0)
     min_confidence: float = param(0.3, unit="1", low=0.0, high=1.0)
     orientation_min_confidence: float = param(0.5, unit="1", low=0.0, high=1.0)
     filter_min_cutoff: float = param(1.0, unit="Hz", low=0.0, low_open=True)
