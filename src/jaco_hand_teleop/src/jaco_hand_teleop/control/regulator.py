@@ -16,8 +16,8 @@ from jaco_hand_teleop.control.controllers import make_controller
 from jaco_hand_teleop.control.engage_state_machine import EngagePhase, EngageStateMachine
 from jaco_hand_teleop.control.hand_input_timing import HandInputTiming
 from jaco_hand_teleop.control.hand_plausibility import HandPlausibility
-from jaco_hand_teleop.control.motion_limits import cap_speed, limit_acceleration, limit_command, stopping_bounds
 from jaco_hand_teleop.control.joystick_speed_law import joystick_velocity
+from jaco_hand_teleop.control.motion_limits import cap_speed, limit_acceleration, limit_command, stopping_bounds
 from jaco_hand_teleop.control.one_euro_filter import OneEuroFilter
 from jaco_hand_teleop.control.open_close_hysteresis import OpenCloseHysteresis
 from jaco_hand_teleop.control.orientation_smoother import OrientationSmoother
@@ -31,8 +31,8 @@ from jaco_hand_teleop.hand_observation import HandObservation
 FULL_TASK_DOF = 6
 STALL_PERIODS = 2.5      # [periods] a step later than this after the previous one: the loop stalled
 ARM_LAG = 0.1            # [s] the measured velocity may trail the command by this much at the acceleration limit
-
 NOTICEABLY_DAMPED = 0.9   # [1] status SINGULARITY when the damping keeps less than this part of the motion
+
 
 @dataclass(frozen=True)
 class RegulatorOutput:
@@ -58,8 +58,8 @@ class _Effect:
     LOSE = "lose"    # a loss: disengage, resumable within reacquire_time
     DROP = "drop"    # implausible input: disengage, the next hand engages afresh
 
-class Regulator:
 
+class Regulator:
     """Holds the regulator's internal state between :meth:`step` calls; :meth:`reset` returns to idle."""
 
     def __init__(self, chain, config: RegulatorConfig):
@@ -81,8 +81,8 @@ class Regulator:
                                           config.reacquire_time)
         self.plausibility = HandPlausibility(config.plausibility_limits())
         self.timing = HandInputTiming(config.hand_period_range, config.hand_gap_periods, config.hand_lost_periods)
-
         self.reset()
+
     def reset(self) -> None:
         """Forget everything: idle, zero command, no gripper command."""
         self.command = np.zeros(self.chain.dof)
@@ -90,8 +90,8 @@ class Regulator:
         self.manipulability = 0.0
         self._last_now: Optional[float] = None
         self._had_joint_state = False
-        self._last_key = None                       # (stamp, received) of the latest observation taken
         self._q_missing_since: Optional[float] = None   # [s] since when the joint states are stale
+        self._last_key = None                       # (stamp, received) of the latest observation taken
         self._verdict = None                        # what that observation was: see _take
         self._last_good_arrival: Optional[float] = None  # [s] local time the last usable observation arrived
         self._input_age = self._hand_latency = float("nan")
@@ -108,8 +108,8 @@ class Regulator:
         self.hysteresis.reset()
         self.plausibility.reset()
         self.timing.reset()
-    def set_camera_pose(self, pose: Optional[np.ndarray], problem: str = "") -> None:
 
+    def set_camera_pose(self, pose: Optional[np.ndarray], problem: str = "") -> None:
         """The camera's optical frame in the robot base frame (4x4, translation [m]), or None and why it is
         unknown: then a present hand is not followed and the arm stops."""
         self.mapping = None if pose is None else CameraMapping.from_pose(pose, self.config.motion_scale)
@@ -123,14 +123,14 @@ class Regulator:
         (chain order; None = unknown: then a restart ramps from the previous command)."""
         dt = self._advance_clock(now)
         self._take_measured_velocity(joint_velocity)
-            if not self._had_joint_state:   # start-up: nothing has moved yet, nothing is wrong yet
         if q is None:
+            if not self._had_joint_state:   # start-up: nothing has moved yet, nothing is wrong yet
                 return self._stop(TeleopState.IDLE, "waiting for the first joint state", dt)
-            return self._stop(TeleopState.ERROR, "joint states stopped arriving or are stale", dt)
             if self._q_missing_since is None:
                 self._q_missing_since = now
             if now - self._q_missing_since <= self.config.joint_state_lost_after:   # a gap: no state change
                 return self._stop(self._phase_state(), "joint states late: slowing down", dt)
+            return self._stop(TeleopState.ERROR, "joint states stopped arriving or are stale", dt)
         self._had_joint_state, self._q_missing_since = True, None
         q = np.asarray(q, float).ravel()
         if q.shape != (self.chain.dof,) or not np.all(np.isfinite(q)):
@@ -258,12 +258,12 @@ class Regulator:
         """The state of an engaged regulator moving normally."""
         return TeleopState.TRACKING if self.config.mode == "tracking" else TeleopState.JOYSTICK
 
-    def _forget_hand(self) -> None:
     def _phase_state(self) -> TeleopState:
         """The state that says where the engagement is (kept through a gap in the input)."""
         return {EngagePhase.ENGAGED: self._mode_state(), EngagePhase.ENGAGING: TeleopState.ENGAGING,
                 EngagePhase.LOST: TeleopState.HAND_LOST}.get(self.engage.phase, TeleopState.IDLE)
 
+    def _forget_hand(self) -> None:
         """Drop the filters' history, so the next engage starts from fresh observations."""
         self._palm, self._palm_rotation = None, None
         self.palm_filter.reset()
@@ -358,8 +358,8 @@ class Regulator:
         nearer = np.sign(self.command) * np.minimum(np.abs(self.command), np.abs(self._measured))
         return np.where(self.command * self._measured > 0.0, nearer, 0.0)
 
-                target: Optional[np.ndarray]) -> RegulatorOutput:
     def _output(self, state: TeleopState, message: str, tool: Optional[np.ndarray],
+                target: Optional[np.ndarray]) -> RegulatorOutput:
         if not np.all(np.isfinite(self.command)):
             self.command = np.zeros(self.chain.dof)
             state, message = TeleopState.ERROR, "non-finite command replaced by zero"
