@@ -330,12 +330,12 @@ class Regulator:
                                                 cfg.tool_speed_cap, jac[3:], cfg.tool_angular_speed_cap)
         self.controller.saturated(scale * ik.followed * ik.velocity_scale * cap_scale)
         mode_state = TeleopState.TRACKING if cfg.mode == "tracking" else TeleopState.JOYSTICK
-        if ik.followed < NOTICEABLY_DAMPED:
-            state, message = TeleopState.SINGULARITY, f"damped near a singularity ({100 * ik.followed:.0f} % of " \
-                                                      "the motion followed)"
-        elif ik.blocked_joints:
+        if ik.blocked_joints:   # first: a held joint is what to act on (and it can cause the damping too)
             names = ", ".join(chain.joint_names[i] for i in ik.blocked_joints)
             state, message = TeleopState.JOINT_LIMIT, f"held at the limit margin: {names}"
+        elif ik.followed < NOTICEABLY_DAMPED:
+            state, message = TeleopState.SINGULARITY, f"damped near a singularity ({100 * ik.followed:.0f} % of " \
+                                                      "the motion followed)"
         else:
             state, message = mode_state, cfg.mode
         return self._output(state, message, tool, target)
