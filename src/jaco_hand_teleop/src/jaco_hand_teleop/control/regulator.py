@@ -1,6 +1,7 @@
 """The regulator step (thesis ch. 2.2.2, 5.2): joint state + latest hand observation + time -> joint velocity
 command, gripper command and status. Pure: no rospy, time is passed in, the arm model is any object with the
-:class:`~jaco_hand_teleop.kinematic_chain.KinematicChain` API (fk, jacobian, lower, upper, velocity_limits, dof).
+:class:`~jaco_hand_teleop.kinematic_chain.KinematicChain` API (pose_and_jacobian, jacobian, lower, upper,
+velocity_limits, dof).
 
 Every path that is not "engaged with good input" ends in :meth:`Regulator._stop`: a controlled deceleration at
 ``stop_deceleration`` to zero (IEC 60204-1 stop category 2). After a stop or a stall the command restarts from
