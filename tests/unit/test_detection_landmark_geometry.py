@@ -9,6 +9,7 @@ from scipy.spatial.transform import Rotation
 from jaco_hand_teleop.camera.intrinsics import CameraIntrinsics
 from jaco_hand_teleop.config_loading import load_config
 from jaco_hand_teleop.detection import landmark_geometry as geometry
+from jaco_hand_teleop.detection.landmark_debug_image import landmark_debug_image
 from jaco_hand_teleop.detection.landmark_detector import DEPTH_FROM_IMAGE, DEPTH_FROM_SIZE, LandmarkDetector
 from jaco_hand_teleop.detection.landmark_detector_config import LandmarkDetectorConfig
 from jaco_hand_teleop.detection.landmark_geometry import HandLandmarks
@@ -192,3 +193,16 @@ def test_a_wrong_focal_length_scales_the_distance_and_leaves_the_sideways_positi
     centre = geometry.palm_centre(shape) + geometry.camera_translation(shape, pixels, wide)
     assert centre[2] / true_centre[2] == pytest.approx(1.2, rel=0.01)
     np.testing.assert_allclose(centre[:2], true_centre[:2], atol=0.002)
+
+
+def test_debug_image_draws_the_reported_hand_on_a_copy():
+    points = hand_in_camera(FACING_UP, (0.0, 0.0, 0.6), is_open=True)
+    hand = _hand(points)
+    rgb = _image()
+    detection = LandmarkDetector(LandmarkDetectorConfig(), _StandIn([hand])).detect(rgb, CAMERA, 0.0)
+    drawn = landmark_debug_image(rgb, detection)
+    assert drawn.shape == rgb.shape and not rgb.any()  # the input is left as it was
+    tip = np.rint(hand.pixels[12]).astype(int)  # the middle finger's tip is marked
+    assert drawn[tip[1], tip[0]].any()
+    empty = landmark_debug_image(rgb, LandmarkDetector(LandmarkDetectorConfig(), _StandIn([])).detect(rgb, CAMERA, 0.0))
+    assert not empty[100:].any()  # only the status line
