@@ -22,7 +22,6 @@ import numpy as np
 from jaco_hand_teleop.control.motion_limits import scale_to_velocity_limits
 
 RANK_TOLERANCE = 1e-6     # [1] relative singular value below which a task direction is structurally unreachable
-BOUND_TOLERANCE = 1e-12   # [rad/s] a solution this far over a position bound does not count as over it
 
 
 @dataclass(frozen=True)
@@ -151,9 +150,10 @@ def solve_velocity_ik(jacobian: np.ndarray, q: np.ndarray, twist: np.ndarray, lo
     centring = _centring(q, lower, upper, settings.null_space_gain) if redundant else None
     if redundant:
         qdot += _null_space_part(vt[:r], kept, centring)
-    held = np.zeros(n, bool)
+    held, blocked = np.zeros(n, bool), ()
     for _ in range(n):      # rare: a joint at its bound; the task is re-solved (one more SVD) without it
-        over = ((qdot > highest + BOUND_TOLERANCE) | (qdot < lowest - BOUND_TOLERANCE)) & ~held
+        over = (qdot > highest) | (qdot < lowest)
+        over &= ~held
         if not over.any():
             break
         held |= over
@@ -170,7 +170,8 @@ def solve_velocity_ik(jacobian: np.ndarray, q: np.ndarray, twist: np.ndarray, lo
         qdot[free] = qdot_free
     if held.any():
         qdot = np.minimum(np.maximum(qdot, lowest), highest)
+        blocked = tuple(int(i) for i in np.flatnonzero(held))
     qdot, velocity_scale = scale_to_velocity_limits(qdot, velocity_limits)
     if not np.all(np.isfinite(qdot)):
         qdot = np.zeros(n)
-    return VelocityIkResult(qdot, measure, followed, tuple(int(i) for i in np.flatnonzero(held)), velocity_scale)
+    return VelocityIkResult(qdot, measure, followed, blocked, velocity_scale)
