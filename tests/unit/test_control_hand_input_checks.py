@@ -60,8 +60,13 @@ def test_the_period_is_the_median_arrival_interval_within_floor_and_ceiling():
     for a in arrivals:
         timing.arrived(a, a - 0.02)
     assert timing.period == pytest.approx(0.0335)    # median of 0.030, 0.033, 0.033, 0.034, 0.036, 0.2
-    assert timing.gap_after == pytest.approx(1.25 * 0.0335)
     assert timing.lost_after == pytest.approx(6 * 0.0335)
+    # the intervals vary: the gap is their 90th percentile, 0.036 + 0.5 x (0.2 - 0.036), not 1.25 x 33.5 ms
+    assert timing.gap_after == pytest.approx(0.118)
+    regular = HandInputTiming((0.01, 0.1), 1.25, 6.0)
+    for k in range(10):
+        regular.arrived(k / 30, k / 30)
+    assert regular.gap_after == pytest.approx(1.25 / 30)
     fast = HandInputTiming((0.01, 0.1), 1.25, 6.0)
     for k in range(10):
         fast.arrived(k * 0.002, k * 0.002)          # 500 Hz: the floor

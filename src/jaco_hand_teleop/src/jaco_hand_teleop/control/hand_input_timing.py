@@ -49,8 +49,13 @@ class HandInputTiming:
 
     @property
     def gap_after(self) -> float:
-        """Input older than this [s] slows the arm down (the engagement is kept)."""
-        return self.gap_periods * self.period
+        """Input older than this [s] slows the arm down (the engagement is kept): ``gap_periods`` periods, or
+        the 90th percentile of the recent arrival intervals when they vary more (a busy machine), at most
+        ``gap_periods`` times the period's ceiling."""
+        if len(self._intervals) < MIN_INTERVALS:
+            return self.gap_periods * self.period
+        spread = float(np.percentile(self._intervals, 90))
+        return min(max(self.gap_periods * self.period, spread), self.gap_periods * self.period_range[1])
 
     @property
     def lost_after(self) -> float:
