@@ -68,6 +68,7 @@ class RealSenseRecording(unittest.TestCase):
                         f"depth rate {rate:.1f} Hz, recorded {RECORDED_HZ} Hz")
         frame = rospy.get_param("/realsense/frame_id")
         self.assertEqual({d[4] for d in depth}, {frame})
+        self.assertGreaterEqual(len(log["info"]), len(depth) - 2, "camera_info missing for some depth frames")
         info = log["info"][-1]
         self.assertEqual((info.width, info.height, info.header.frame_id), (640, 480, frame))
         np.testing.assert_allclose([info.K[0], info.K[4], info.K[2], info.K[5]], [580.0, 580.0, 319.5, 239.5],

@@ -26,7 +26,7 @@ def _play(path, **cfg):
     camera = RealSense(RealSenseConfig(bag=str(path), **cfg))
     frames = []
     try:
-        while (frame := camera.read(1.0)) is not None:
+        while (frame := camera.read(0.3)) is not None:   # a recording delivers at once; then it has ended
             frames.append(frame)
     finally:
         camera.stop()
