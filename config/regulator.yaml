@@ -69,6 +69,9 @@ regulator:
   damping_max: 0.02              # [0..1] damping at a zero singular value, as a fraction of the largest; it rises
                                  # smoothly from 0 at the band edge (no stop: the arm can always move on or away)
   null_space_gain: 0.3           # [rad/s] joint centring speed for redundant arms
+  # --- go to pose (service ~go_to_pose, jaco_hand_teleop/GoToPose)
+  go_to_pose_speed_fraction: 0.3  # [0..1] of each joint's velocity limit, when the request gives none
+  go_to_pose_time_budget: 0.2    # [s] for the joint solution (global IK: the current joints, then random starts)
   # --- outputs
   status_rate_hz: 2.0            # [Hz] status is published on every change and at least at this rate
   marker_rate_hz: 10.0           # [Hz] rviz markers (0 = none)

@@ -13,6 +13,7 @@
   <depend>geometry_msgs</depend>
   <depend>sensor_msgs</depend>
   <depend>visualization_msgs</depend>
+  <depend>trajectory_msgs</depend>
   <exec_depend>tf2_ros</exec_depend>
   <exec_depend>jaco_description</exec_depend>
 </package>

@@ -1,4 +1,4 @@
-"""4x4 poses <-> geometry_msgs/TransformStamped (tf messages), for the nodes."""
+"""4x4 poses <-> geometry_msgs/TransformStamped (tf messages) and geometry_msgs/Pose, for the nodes."""
 import numpy as np
 import rospy
 from geometry_msgs.msg import TransformStamped
@@ -22,3 +22,16 @@ def pose_from_msg(t: TransformStamped) -> np.ndarray:
     pose[:3, :3] = Rotation.from_quat([r.x, r.y, r.z, r.w]).as_matrix()
     pose[:3, 3] = (p.x, p.y, p.z)
     return pose
+
+
+def pose_msg_to_matrix(pose) -> np.ndarray:
+    """The 4x4 pose of a geometry_msgs/Pose. Raises ValueError for a quaternion far from unit length (> 1 %)."""
+    o, p = pose.orientation, pose.position
+    quaternion = np.array([o.x, o.y, o.z, o.w], float)
+    norm = float(np.linalg.norm(quaternion))
+    if not np.all(np.isfinite(quaternion)) or abs(norm - 1.0) > 0.01:
+        raise ValueError(f"orientation quaternion has norm {norm:.3g}, not 1")
+    matrix = np.eye(4)
+    matrix[:3, :3] = Rotation.from_quat(quaternion / norm).as_matrix()
+    matrix[:3, 3] = (p.x, p.y, p.z)
+    return matrix

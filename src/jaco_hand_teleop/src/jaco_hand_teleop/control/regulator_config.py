@@ -73,6 +73,9 @@ class RegulatorConfig:
     singular_band: float = param(0.08, unit="1", low=0.0, high=1.0, low_open=True)
     damping_max: float = param(0.02, unit="1", low=0.0, high=1.0, low_open=True)
     null_space_gain: float = param(0.3, unit="rad/s", low=0.0, high=5.0)
+    # go to pose (the ~go_to_pose service)
+    go_to_pose_speed_fraction: float = param(0.3, unit="1", low=0.0, high=1.0, low_open=True)
+    go_to_pose_time_budget: float = param(0.2, unit="s", low=0.001, high=5.0)
     # outputs
     status_rate_hz: float = param(2.0, unit="Hz", low=0.1, high=100.0)
     marker_rate_hz: float = param(10.0, unit="Hz", low=0.0, high=100.0)
