@@ -22,12 +22,14 @@ class HandInputTiming:
         self._intervals: deque = deque(maxlen=WINDOW)
         self._latencies: deque = deque(maxlen=LATENCY_WINDOW)
         self._last_arrival: Optional[float] = None
+        self._update()
 
     def reset(self) -> None:
         """Forget the measured period and latencies (e.g. when the camera may have changed)."""
         self._intervals.clear()
         self._latencies.clear()
         self._last_arrival = None
+        self._update()
 
     def arrived(self, arrival: float, stamp: float) -> float:
         """Record a new observation arriving at ``arrival`` [s, local clock] with image ``stamp`` [s, the camera
@@ -37,27 +39,35 @@ class HandInputTiming:
         self._last_arrival = arrival
         latency = arrival - stamp
         self._latencies.append(latency)
+        self._update()
         return latency - min(self._latencies)
+
+    def _update(self) -> None:
+        """Recompute the figures below once per observation (the regulator reads them at every step)."""
+        low, high = self.period_range
+        if len(self._intervals) < MIN_INTERVALS:
+            self._period = high
+            self._gap_after = self.gap_periods * high
+        else:
+            intervals = np.fromiter(self._intervals, float, len(self._intervals))
+            median, spread = np.percentile(intervals, (50.0, 90.0))
+            self._period = float(min(max(median, low), high))
+            self._gap_after = min(max(self.gap_periods * self._period, float(spread)), self.gap_periods * high)
 
     @property
     def period(self) -> float:
-        """The camera's measured period [s], within the floor and ceiling."""
-        low, high = self.period_range
-        if len(self._intervals) < MIN_INTERVALS:
-            return high
-        return float(np.clip(np.median(self._intervals), low, high))
+        """The camera's measured period [s]: the median of the recent arrival intervals, within the floor and
+        ceiling (the ceiling until there are a few intervals)."""
+        return self._period
 
     @property
     def gap_after(self) -> float:
         """Input older than this [s] slows the arm down (the engagement is kept): ``gap_periods`` periods, or
         the 90th percentile of the recent arrival intervals when they vary more (a busy machine), at most
         ``gap_periods`` times the period's ceiling."""
-        if len(self._intervals) < MIN_INTERVALS:
-            return self.gap_periods * self.period
-        spread = float(np.percentile(self._intervals, 90))
-        return min(max(self.gap_periods * self.period, spread), self.gap_periods * self.period_range[1])
+        return self._gap_after
 
     @property
     def lost_after(self) -> float:
         """Input older than this [s] is a loss: hand_lost, the arm stopped."""
-        return self.lost_periods * self.period
+        return self.lost_periods * self._period
