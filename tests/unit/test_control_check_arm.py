@@ -33,15 +33,23 @@ def run_check_arm(*args):
     return subprocess.run([sys.executable, CHECK_ARM, *args], capture_output=True, text=True, timeout=60)
 
 
-def test_last_line_format():
-    out = run_check_arm(ARM_3DOF_URDF, "--base", "base", "--tip", "tool", "--targets", "3", "--seed", "1")
-    assert out.returncode == 0
-    last = out.stdout.strip().splitlines()[-1]
-    assert re.fullmatch(r"reach: \d+/3 converged \(\d+\.\d%\), median \S+ steps, step \d+ us", last), last
+def test_last_line_format_and_verdict():
+    out = run_check_arm(ARM_3DOF_URDF, "--base", "base", "--tip", "tool", "--paths", "2", "--targets", "3",
+                        "--seed", "1")
+    lines = out.stdout.strip().splitlines()
+    last = lines[-1]
+    assert re.fullmatch(r"check_arm: paths (\d+)/2 followed \(\d+\.\d%\), tracking p95 \d+\.\d mm, "
+                        r"go-to-pose (\d+)/3 \(\d+\.\d%\), step \d+ us", last), last
+    verdict = next(line for line in lines if line.startswith("verdict:"))
+    followed, reached = (int(v) for v in re.findall(r"(\d+)/[23]", last))
+    passed = followed == 2 and reached == 3 and "past a joint-limit margin: 0" in out.stdout
+    assert verdict.startswith("verdict: PASS" if passed else "verdict: FAIL")
+    assert out.returncode == (0 if passed else 1)
 
 
 def test_bad_input_is_one_line_and_exit_2():
     for args in (["missing.urdf", "--base", "a", "--tip", "b"], [ARM_3DOF_URDF, "--base", "base", "--tip", "nope"],
+                 [ARM_3DOF_URDF, "--base", "base", "--tip", "tool", "--paths", "0"],
                  [ARM_3DOF_URDF, "--base", "base"]):
         out = run_check_arm(*args)
         assert out.returncode == 2 and len(out.stderr.strip().splitlines()) == 1 and "Traceback" not in out.stderr

@@ -86,6 +86,7 @@ class TrialResult:
     end_position_error: float       # [m] tool to the path's end after settling
     end_orientation_error: float    # [rad] (6-D task only, else 0)
     max_tool_speed: float           # [m/s]
+    tracking_errors: np.ndarray = None  # [m] per step while the path runs: tool to the path's pose at that time
 
     def followed(self, position_tolerance: float = 0.005, orientation_tolerance: float = 0.05) -> bool:
         """The tool ended within the tolerances [m, rad] of the path's end."""
@@ -107,6 +108,7 @@ def run_trial(chain, config, walk: JointWalk, rate_hz: float = 100.0, camera_hz:
     limits = np.asarray(chain.velocity_limits, float) * config.joint_velocity_fraction
     counts = np.zeros(5, int)
     max_speed = 0.0
+    tracking = []
     steps = int(round((engage_time + walk.duration + settle_time) * rate_hz))
     for i in range(steps):
         now = i * dt
@@ -127,9 +129,11 @@ def run_trial(chain, config, walk: JointWalk, rate_hz: float = 100.0, camera_hz:
         counts[0] += speed > config.tool_speed_cap + tolerance
         counts[1] += full_task and np.linalg.norm(jac[3:] @ command) > config.tool_angular_speed_cap + tolerance
         counts[2] += bool(np.any(np.abs(command) > limits + tolerance))
+        if engage_time < now <= engage_time + walk.duration:   # the tool against where the path is now
+            tracking.append(float(np.linalg.norm(chain.fk(q)[:3, 3] - chain.fk(walk(now - engage_time))[:3, 3])))
         q = q + command * dt
         counts[3] += bool(np.any(q > chain.upper - margin + tolerance) or np.any(q < chain.lower + margin - tolerance))
     error = pose_error(chain.fk(walk(walk.duration)), chain.fk(q))
     return TrialResult(steps, int(counts[0]), int(counts[1]), int(counts[2]), int(counts[3]), int(counts[4]),
                        float(np.linalg.norm(error[:3])), float(np.linalg.norm(error[3:])) if full_task else 0.0,
-                       max_speed)
+                       max_speed, np.array(tracking))
