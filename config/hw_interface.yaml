@@ -49,3 +49,16 @@ hw_interface:
     finger_closed_ticks: 6800.0  # [ticks] finger goal for closed: ~6800 Jaco2, ~5400 Jaco v1
     finger_goal_step: 0.05    # [-] smallest gripper change (closure 0..1) that sends a finger goal
     finger_goal_interval: 1.0 # [s] between finger goals (each holds the arm while the fingers move)
+  keep_out:                   # Cartesian keep-out zones, checked on every executed command (after every other limit);
+                              # the same zones as regulator.yaml's keep_out, braked later (the regulator brakes first)
+    enabled: true             # false = no zones
+    base_link: j2n6s300_link_base  # the zones' frame; the chain from it to the first point must move with arm_joints
+    points: [j2n6s300_end_effector, j2n6s300_link_5]  # link origins kept out: the tool, the wrist (joint 5)
+    table_top: 0.0            # [m] table plane height (= pybullet/table_top) ...
+    table_margin: 0.02        # [m] ... the points stay this far above it
+    base_radius: 0.12         # [m] cylinder round the base's z axis (base 0.05 m + 0.07 m for the gripper) ...
+    base_height: 0.35         # [m] ... up to just above the shoulder actuator
+    box_min: [-0.95, -0.95, -0.5]  # [m] workspace box the points stay inside: lowest corner
+    box_max: [0.95, 0.95, 1.25]    # [m] highest corner (the Jaco reaches 0.9 m)
+    deceleration: 2.0         # [m/s^2] a point heading for a zone brakes at this (later than the regulator's 0.5)
+    stop_distance: 0.001      # [m] its approach stops this far outside the zone (the regulator's: 2 mm)

@@ -75,3 +75,19 @@ regulator:
   # --- outputs
   status_rate_hz: 2.0            # [Hz] status is published on every change and at least at this rate
   marker_rate_hz: 10.0           # [Hz] rviz markers (0 = none)
+  # --- Cartesian keep-out zones (declared in jaco_hand_teleop/control/keep_out_config.py; hw_interface keeps the
+  # same zones on what it executes, braking later): the points never enter them, a point inside may only move out
+  keep_out:
+    enabled: true                # false = no zones
+    base_link: j2n6s300_link_base  # the zones' frame (must be base_link above)
+    points: [j2n6s300_end_effector, j2n6s300_link_5]  # link origins kept out: the tool (level with the open
+                                 # fingertips, 2 mm above them) and the wrist (joint 5); the first is the tool
+    table_top: 0.0               # [m] table plane height (hw_interface.yaml pybullet/table_top) ...
+    table_margin: 0.02           # [m] ... the points stay this far above it
+    base_radius: 0.12            # [m] cylinder round the base's z axis: base and shoulder are 0.05 m in radius,
+                                 # plus 0.07 m for the gripper around the tool point (fingers open 0.055 m)
+    base_height: 0.35            # [m] ... up to the shoulder actuator's top (joint 2 at 0.2755 m + 0.05 m) + 0.025 m
+    box_min: [-0.95, -0.95, -0.5]  # [m] workspace box the points stay inside (the Jaco reaches 0.9 m from
+    box_max: [0.95, 0.95, 1.25]  # [m]   its shoulder, which is 0.28 m up): lowest and highest corner
+    deceleration: 0.5            # [m/s^2] a point heading for a zone brakes at this (0.15 m/s stops in 23 mm)
+    stop_distance: 0.002         # [m] its approach stops this far outside the zone

@@ -9,6 +9,7 @@ import pytest
 from control_arms import JACO_HOME, arm_3dof_chain, jaco_chain
 from jaco_hand_teleop.camera.camera_mount import OPTICAL_IN_BODY, CameraMountConfig
 from jaco_hand_teleop.config_loading import load_config, load_yaml_section
+from jaco_hand_teleop.control.keep_out_config import KeepOutConfig, split_keep_out
 from jaco_hand_teleop.control.regulator import Regulator
 from jaco_hand_teleop.control.regulator_config import RegulatorConfig
 from jaco_hand_teleop.control.teleop_status import TeleopState
@@ -233,8 +234,10 @@ def test_three_dof_arm_tracks_position_only():
 
 
 def test_config_file_loads_and_bad_values_name_the_key():
-    values = load_yaml_section(os.path.join(REPO, "config", "regulator.yaml"), "regulator")
+    values, keep_out = split_keep_out(load_yaml_section(os.path.join(REPO, "config", "regulator.yaml"), "regulator"),
+                                      "regulator")
     assert load_config(RegulatorConfig, values, section="regulator") == load_config(RegulatorConfig, {})
+    assert keep_out == load_config(KeepOutConfig, {})
     with pytest.raises(ConfigError, match=r"regulator\.tool_speed_cap.*0\.25"):
         load_config(RegulatorConfig, {"tool_speed_cap": 0.4}, section="regulator")
     with pytest.raises(ConfigError, match="singular_band"):

@@ -1,11 +1,13 @@
 """The shared safety layer applied before every ``write``, whatever the backend: NaN/inf rejection, the URDF's
 velocity limits (a too fast velocity vector is scaled as a whole, keeping its direction), an acceleration limit on
-the executed command, position limits that leave room to brake, and the command watchdog (pure Python)."""
+the executed command, position limits that leave room to brake, the Cartesian keep-out zones (last, on the
+command executed) and the command watchdog (pure Python)."""
 from dataclasses import dataclass
 from typing import Optional
 
 import numpy as np
 
+from jaco_hand_teleop.control.keep_out import KeepOut
 from jaco_hand_teleop.control.motion_limits import limit_acceleration, scale_to_velocity_limits, stopping_bounds
 from jaco_hw_interface.command_watchdog import CommandWatchdog
 from jaco_hw_interface.robot_hw import CommandMode, HardwareState, JointCommand
@@ -21,21 +23,24 @@ class SafetyReport:
     velocity_clipped: bool = False  # a joint exceeded its velocity limit
     position_clipped: bool = False  # a joint would have left its position range (or could not brake before it)
     acceleration_limited: bool = False  # the change from the previous executed command was ramped
+    keep_out: str = ""               # "<zone> (<link>)" a point would have come too close to, "" = none
 
 
 class CommandSafety:
     """Turns the requested command into the one a backend may send. Every executed velocity is reached from the
     previous executed one at no more than ``acceleration_limit`` [rad/s^2] per joint (a velocity command's change
-    is scaled as a whole), so a stop, whatever its cause, decelerates at that limit; only the position limits may
-    brake harder. Position targets (trajectories) are approached per joint on the braking curve, without
-    overshoot."""
+    is scaled as a whole), so a stop, whatever its cause, decelerates at that limit; only the position limits and
+    the ``keep_out`` zones (None = none; their chain's joints are the arm joints in order) may brake harder.
+    Position targets (trajectories) are approached per joint on the braking curve, without overshoot."""
 
-    def __init__(self, limits: RobotLimits, watchdog: CommandWatchdog, acceleration_limit: float):
+    def __init__(self, limits: RobotLimits, watchdog: CommandWatchdog, acceleration_limit: float,
+                 keep_out: Optional[KeepOut] = None):
         if not acceleration_limit > 0:
             raise ValueError(f"acceleration limit must be > 0 rad/s^2, got {acceleration_limit!r}")
         self.limits = limits
         self.watchdog = watchdog
         self.acceleration_limit = float(acceleration_limit)
+        self.keep_out = keep_out
         self._last_gripper = 0.0
         self._executed: Optional[np.ndarray] = None  # [rad/s] the last executed arm velocity, None = take measured
 
@@ -84,8 +89,13 @@ class CommandSafety:
             limited = np.clip(desired, -arm.velocity, arm.velocity)
             ramped = np.clip(limited, self._executed - a * period, self._executed + a * period)
         # never closer to a position limit than the joint can brake from (continuous joints have +-inf limits)
-        bounded = np.clip(ramped, *stopping_bounds(q, arm.lower, arm.upper, margin, a, period))
-        self._executed = bounded
+        lowest, highest = stopping_bounds(q, arm.lower, arm.upper, margin, a, period)
+        bounded = np.clip(ramped, lowest, highest)
+        kept_out, executed = "", bounded
+        if self.keep_out is not None:   # a point near a zone loses its motion towards it (within the bounds)
+            executed, kept_out = self.keep_out.limit(q, bounded, period, np.maximum(lowest, -arm.velocity),
+                                                     np.minimum(highest, arm.velocity))
+        self._executed = executed
         report = SafetyReport(stale, not_finite, bool(np.any(limited != desired)),
-                              outside or bool(np.any(bounded != ramped)), bool(np.any(ramped != limited)))
-        return JointCommand(request.mode, bounded, q + bounded * period, gripper), report
+                              outside or bool(np.any(bounded != ramped)), bool(np.any(ramped != limited)), kept_out)
+        return JointCommand(request.mode, executed, q + executed * period, gripper), report

@@ -7,6 +7,7 @@ from typing import Dict, Optional, Sequence, Tuple
 
 import numpy as np
 
+from jaco_hand_teleop.control.keep_out import KeepOut
 from jaco_hand_teleop.errors import ConfigError, HardwareError
 from jaco_hw_interface.command_safety import CommandSafety, SafetyReport
 from jaco_hw_interface.command_watchdog import CommandWatchdog
@@ -40,12 +41,14 @@ class HardwareLoop:
     ``watchdog_timeout`` [s]; trajectories (and homing) run to their end and ignore velocity commands meanwhile;
     every stop is a zero-velocity command with the gripper kept, reached at ``acceleration_limit`` [rad/s^2] (a
     fault stops at once: the device takes no more commands). A velocity command with a joint beyond
-    ``absurd_velocity_factor`` times its limit is refused, a smaller excess is scaled to the limits."""
+    ``absurd_velocity_factor`` times its limit is refused, a smaller excess is scaled to the limits. The safety
+    layer keeps the ``keep_out`` zones (None = none) on every executed command."""
 
     def __init__(self, backend: RobotHW, watchdog_timeout: float, home: Sequence[float],
                  homing_speed_fraction: float, reconnect_interval: float,
                  acceleration_limit: float = HwInterfaceConfig.acceleration_limit,
-                 absurd_velocity_factor: float = HwInterfaceConfig.absurd_velocity_factor):
+                 absurd_velocity_factor: float = HwInterfaceConfig.absurd_velocity_factor,
+                 keep_out: Optional[KeepOut] = None):
         limits = backend.limits
         if len(home) != limits.arm.count:
             raise ConfigError(f"home has {len(home)} values, the arm has {limits.arm.count} joints")
@@ -55,7 +58,7 @@ class HardwareLoop:
         self.backend = backend
         self.limits = limits
         self.watchdog = CommandWatchdog(watchdog_timeout)
-        self.safety = CommandSafety(limits, self.watchdog, acceleration_limit)
+        self.safety = CommandSafety(limits, self.watchdog, acceleration_limit, keep_out)
         self.absurd_velocity_factor = float(absurd_velocity_factor)
         self.home_position = np.asarray(home, float)
         self.homing_speed_fraction = float(homing_speed_fraction)

@@ -48,6 +48,7 @@ def load_hw_interface_config(params: Mapping[str, Any], section: str) -> Tuple[H
     if not isinstance(params, Mapping):
         raise ConfigError(f"{section}: expected a mapping of parameters, got {params!r}")
     values = dict(params)
+    values.pop("keep_out", None)   # the keep-out zones' group: jaco_hand_teleop.control.keep_out_config
     sections = {name: values.pop(name, None) or {} for name in known_backends()}
     cfg = load_config(HwInterfaceConfig, values, section=section)
     try:

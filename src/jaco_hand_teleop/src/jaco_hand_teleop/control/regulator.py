@@ -18,6 +18,7 @@ from jaco_hand_teleop.control.engage_state_machine import EngagePhase, EngageSta
 from jaco_hand_teleop.control.hand_input_timing import HandInputTiming
 from jaco_hand_teleop.control.hand_plausibility import HandPlausibility
 from jaco_hand_teleop.control.joystick_speed_law import joystick_velocity
+from jaco_hand_teleop.control.keep_out import KeepOut
 from jaco_hand_teleop.control.motion_limits import cap_speed, limit_acceleration, limit_command, stopping_bounds
 from jaco_hand_teleop.control.one_euro_filter import OneEuroFilter
 from jaco_hand_teleop.control.open_close_hysteresis import OpenCloseHysteresis
@@ -63,8 +64,9 @@ class _Effect:
 class Regulator:
     """Holds the regulator's internal state between :meth:`step` calls; :meth:`reset` returns to idle."""
 
-    def __init__(self, chain, config: RegulatorConfig):
+    def __init__(self, chain, config: RegulatorConfig, keep_out: Optional[KeepOut] = None):
         self.chain, self.config = chain, config
+        self.keep_out = keep_out   # Cartesian zones the command keeps the tool and wrist out of (None = none)
         self.period = 1.0 / config.rate_hz
         self.position_only = chain.dof < FULL_TASK_DOF
         self.mapping: Optional[CameraMapping] = None  # set by set_camera_pose (the node's tf lookup)
@@ -91,6 +93,7 @@ class Regulator:
         self.manipulability = 0.0
         self._last_now: Optional[float] = None
         self._had_joint_state = False
+        self._q: Optional[np.ndarray] = None   # [rad] this step's joint positions (None = unknown)
         self._q_missing_since: Optional[float] = None   # [s] since when the joint states are stale
         self._last_key = None                       # (stamp, received) of the latest observation taken
         self._verdict = None                        # what that observation was: see _take
@@ -124,6 +127,7 @@ class Regulator:
         (chain order; None = unknown: then a restart ramps from the previous command)."""
         dt = self._advance_clock(now)
         self._take_measured_velocity(joint_velocity)
+        self._q = None
         if q is None:
             if not self._had_joint_state:   # start-up: nothing has moved yet, nothing is wrong yet
                 return self._stop(TeleopState.IDLE, "waiting for the first joint state", dt)
@@ -136,6 +140,7 @@ class Regulator:
         q = np.asarray(q, float).ravel()
         if q.shape != (self.chain.dof,) or not np.all(np.isfinite(q)):
             return self._stop(TeleopState.ERROR, f"unusable joint state (need {self.chain.dof} finite values)", dt)
+        self._q = q
         tool, jac = self.chain.pose_and_jacobian(q)
         self._svd = decompose(task_jacobian(jac, self.position_only, self.ik_settings.orientation_length))
         self.manipulability = manipulability(self._svd[1], self.task_rank)
@@ -325,15 +330,17 @@ class Regulator:
         lowest, highest = stopping_bounds(q, chain.lower, chain.upper, cfg.joint_limit_margin, accel, self.period)
         ik = solve_velocity_ik(jac, q, twist, chain.lower, chain.upper, lowest, highest, self.velocity_limits,
                                self.ik_settings, self.task_rank, self._svd)
-        self.command, cap_scale = limit_command(ik.joint_velocity, self.command,
-                                                np.maximum(lowest, -self.velocity_limits),
-                                                np.minimum(highest, self.velocity_limits), accel, dt, jac[:3],
+        lowest, highest = np.maximum(lowest, -self.velocity_limits), np.minimum(highest, self.velocity_limits)
+        self.command, cap_scale = limit_command(ik.joint_velocity, self.command, lowest, highest, accel, dt, jac[:3],
                                                 cfg.tool_speed_cap, jac[3:], cfg.tool_angular_speed_cap)
+        keep_out = self._keep_out(lowest, highest)
         self.controller.saturated(scale * ik.followed * ik.velocity_scale * cap_scale)
         mode_state = TeleopState.TRACKING if cfg.mode == "tracking" else TeleopState.JOYSTICK
         if ik.blocked_joints:   # first: a held joint is what to act on (and it can cause the damping too)
             names = ", ".join(chain.joint_names[i] for i in ik.blocked_joints)
             state, message = TeleopState.JOINT_LIMIT, f"held at the limit margin: {names}"
+        elif keep_out:
+            state, message = mode_state, f"keep-out: {keep_out}"
         elif ik.followed < NOTICEABLY_DAMPED:
             state, message = TeleopState.SINGULARITY, f"damped near a singularity ({100 * ik.followed:.0f} % of " \
                                                       "the motion followed)"
@@ -347,8 +354,17 @@ class Regulator:
         its watchdog already slowed is not sped up again); the next motion starts from the restart velocity."""
         self.command = limit_acceleration(np.zeros(self.chain.dof), self._restart_velocity(),
                                           self.config.stop_deceleration, dt)
+        self._keep_out(-np.abs(self.command), np.abs(self.command))   # braking, no joint speeds up
         self._resync = True
         return self._output(state, message, tool, None)
+
+    def _keep_out(self, lowest: np.ndarray, highest: np.ndarray) -> str:
+        """Reduce the command so the tool and wrist points stay out of the keep-out zones, within [``lowest``,
+        ``highest``] [rad/s]; what limited it ("" = nothing, or no zones, or the joint state unknown)."""
+        if self.keep_out is None or self._q is None:
+            return ""
+        self.command, reason = self.keep_out.limit(self._q, self.command, self.period, lowest, highest)
+        return reason
 
     def _restart_velocity(self) -> np.ndarray:
         """[rad/s] per joint the previous command or the measured velocity, whichever is nearer zero (0 when
