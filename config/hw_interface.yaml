@@ -55,7 +55,7 @@ hw_interface:
     base_link: j2n6s300_link_base  # the zones' frame; the chain from it to the first point must move with arm_joints
     points: [j2n6s300_end_effector, j2n6s300_link_5]  # link origins kept out: the tool, the wrist (joint 5)
     table_top: 0.0            # [m] table plane height (= pybullet/table_top) ...
-    table_margin: 0.02        # [m] ... the points stay this far above it
+    table_margin: 0.005       # [m] ... the points stay this far above it (0.02 stopped the demo's grasp, see regulator.yaml)
     base_radius: 0.12         # [m] cylinder round the base's z axis (base 0.05 m + 0.07 m for the gripper) ...
     base_height: 0.35         # [m] ... up to just above the shoulder actuator
     box_min: [-0.95, -0.95, -0.5]  # [m] workspace box the points stay inside: lowest corner

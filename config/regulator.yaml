@@ -83,7 +83,9 @@ regulator:
     points: [j2n6s300_end_effector, j2n6s300_link_5]  # link origins kept out: the tool (level with the open
                                  # fingertips, 2 mm above them) and the wrist (joint 5); the first is the tool
     table_top: 0.0               # [m] table plane height (hw_interface.yaml pybullet/table_top) ...
-    table_margin: 0.02           # [m] ... the points stay this far above it
+    table_margin: 0.005          # [m] ... the points stay this far above it: the open fingertips are 2 mm below the
+                                 # tool point, so they stay 5 mm over the table; 0.02 held the demo's grasp of its
+                                 # 50 mm cube at 22 mm and the cube slipped out (rose 54 mm, not picked up)
     base_radius: 0.12            # [m] cylinder round the base's z axis: base and shoulder are 0.05 m in radius,
                                  # plus 0.07 m for the gripper around the tool point (fingers open 0.055 m)
     base_height: 0.35            # [m] ... up to the shoulder actuator's top (joint 2 at 0.2755 m + 0.05 m) + 0.025 m

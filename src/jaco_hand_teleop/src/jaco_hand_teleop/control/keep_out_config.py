@@ -16,7 +16,7 @@ class KeepOutConfig:
     points: Tuple[str, ...] = param(("j2n6s300_end_effector", "j2n6s300_link_5"),
                                     doc="links whose origins stay out of the zones; the first is the tool")
     table_top: float = param(0.0, unit="m", low=-10.0, high=10.0, doc="height of the table plane")
-    table_margin: float = param(0.02, unit="m", low=0.0, high=1.0, doc="the points stay this far above it")
+    table_margin: float = param(0.005, unit="m", low=0.0, high=1.0, doc="the points stay this far above it")
     base_radius: float = param(0.12, unit="m", low=0.0, high=5.0, doc="cylinder round the base's z axis ...")
     base_height: float = param(0.35, unit="m", low=-10.0, high=10.0, doc="... up to this height")
     box_min: Tuple[float, ...] = param((-0.95, -0.95, -0.5), unit="m", length=3, low=-100.0, high=100.0,
