@@ -14,6 +14,10 @@ regulator:
   pi_k_i: -0.2154                # [1 per step] K_I of u(i) = K_I u(i-1) + K_I (e(i) - e(i-1)) + K_P e(i)
   pi_k_p: 0.3197                 # [1 per step] K_P of the same
   track_orientation: false       # true: 6-DOF arms also follow the palm's rotation (when the detector knows it)
+  feedforward: true              # tracking: add the palm's filtered velocity (mapped to the tool) to the P command,
+                                 # so the tool does not trail a moving hand by 1/(p_gain x rate_hz); never past the
+                                 # target within a step (no overshoot on a step)
+  feedforward_cutoff: 5.0        # [Hz] low-pass of the palm velocity it uses (the filtered palm's rate of change)
   # --- camera -> robot base: looked up in tf, base_link -> the frame of each /hand (the camera's driver, or
   # the camera_mount node from config/camera_mount.yaml for the project's own cameras); none = the arm stays stopped
   motion_scale: 0.5              # [1] tool displacement per palm displacement

@@ -26,6 +26,11 @@ class OneEuroFilter:
         """Forget the history: the next sample passes through unfiltered."""
         self._x = self._dx = None
 
+    @property
+    def value(self) -> Optional[np.ndarray]:
+        """The latest filtered value (None before the first sample)."""
+        return None if self._x is None else self._x.copy()
+
     def __call__(self, x: np.ndarray, t: float) -> np.ndarray:
         """Filtered value of sample ``x`` taken at ``t`` [s]; a sample not newer than the last one changes nothing."""
         x = np.asarray(x, float)

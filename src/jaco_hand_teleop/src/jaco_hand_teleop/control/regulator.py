@@ -77,6 +77,9 @@ class Regulator:
         self._svd = None   # this step's decomposition of the task Jacobian (velocity_ik.decompose)
         self.controller = make_controller(config.controller, config.p_gain, config.pi_k_i, config.pi_k_p)
         self.palm_filter = OneEuroFilter(config.filter_min_cutoff, config.filter_beta, config.filter_d_cutoff)
+        # the palm's velocity for the feedforward: the filtered palm's rate of change, low-passed on its own (the
+        # One Euro filter's own speed estimate is smoothed at filter_d_cutoff, too slow: a step would be overshot)
+        self.palm_velocity = OneEuroFilter(config.feedforward_cutoff, 0.0, config.filter_d_cutoff)
         self.orientation_filter = OrientationSmoother(config.orientation_filter_min_cutoff,
                                                       config.orientation_filter_beta, config.filter_d_cutoff)
         self.hysteresis = OpenCloseHysteresis(config.gripper_switch_frames, config.min_confidence)
@@ -108,6 +111,8 @@ class Regulator:
         self.engage.phase, self.engage.centre = EngagePhase.IDLE, None
         self.controller.reset()
         self.palm_filter.reset()
+        self.palm_velocity.reset()
+        self._palm_sample = None
         self.orientation_filter.reset()
         self.hysteresis.reset()
         self.plausibility.reset()
@@ -255,6 +260,10 @@ class Regulator:
             return refusal, _Effect.DROP
         self._last_good_arrival = arrival
         self._palm = self.palm_filter(hand.position, hand.stamp)
+        if self._palm_sample is not None and hand.stamp > self._palm_sample[1]:
+            previous, stamp = self._palm_sample
+            self.palm_velocity((self._palm - previous) / (hand.stamp - stamp), hand.stamp)
+        self._palm_sample = (self._palm.copy(), hand.stamp)
         if hand.orientation_confidence >= cfg.orientation_min_confidence:
             self._palm_rotation = self.orientation_filter(hand.orientation, hand.stamp)
         self.hysteresis.update(hand.is_open, hand.open_confidence)
@@ -273,6 +282,8 @@ class Regulator:
         """Drop the filters' history, so the next engage starts from fresh observations."""
         self._palm, self._palm_rotation = None, None
         self.palm_filter.reset()
+        self.palm_velocity.reset()
+        self._palm_sample = None
         self.orientation_filter.reset()
 
     def _on_engage(self, tool: np.ndarray) -> None:
@@ -299,7 +310,30 @@ class Regulator:
         error = pose_error(target, tool)
         if self.position_only:
             error = error[:3]
-        return self.controller.update(error) / self.period, target
+        twist = self.controller.update(error) / self.period
+        if self.config.feedforward:
+            twist[:3] = self._with_feedforward(twist[:3], error[:3])
+        return twist, target
+
+    def _with_feedforward(self, linear: np.ndarray, error: np.ndarray) -> np.ndarray:
+        """``linear`` [m/s] plus the palm's filtered velocity mapped to the tool. Along the position ``error`` [m]
+        the feedforward counts only while it points towards the target, and the sum never carries the tool past
+        the target within one step: a moving hand is followed without the P loop's lag, a step is not
+        overshot."""
+        velocity = self.palm_velocity.value
+        if velocity is None:
+            return linear
+        feedforward = self.mapping.displacement(velocity)
+        distance = float(np.sqrt(error @ error))
+        if distance < 1e-9:
+            return linear
+        towards = error / distance
+        along = float(feedforward @ towards)
+        total = linear + feedforward - min(along, 0.0) * towards
+        ahead = float(total @ towards)
+        if ahead * self.period > distance:
+            total = total - (ahead - distance / self.period) * towards
+        return total
 
     def _joystick_twist(self, tool: np.ndarray) -> np.ndarray:
         """Linear velocity from the palm's offset off the sphere centre; orientation held (P, ``p_gain``)."""
@@ -352,8 +386,13 @@ class Regulator:
               tool: Optional[np.ndarray] = None) -> RegulatorOutput:
         """Decelerate every joint in proportion to zero at ``stop_deceleration`` from the restart velocity (an arm
         its watchdog already slowed is not sped up again); the next motion starts from the restart velocity."""
-        self.command = limit_acceleration(np.zeros(self.chain.dof), self._restart_velocity(),
-                                          self.config.stop_deceleration, dt)
+        cfg, chain = self.config, self.chain
+        self.command = limit_acceleration(np.zeros(chain.dof), self._restart_velocity(), cfg.stop_deceleration, dt)
+        if self._q is not None:   # a slow joint near its limit must not coast while a fast one brakes: each joint
+            # also within the speed from which it still stops before its margin at stop_deceleration
+            lowest, highest = stopping_bounds(self._q, chain.lower, chain.upper, cfg.joint_limit_margin,
+                                              cfg.stop_deceleration, self.period)
+            self.command = np.minimum(np.maximum(self.command, lowest), highest)
         self._keep_out(-np.abs(self.command), np.abs(self.command))   # braking, no joint speeds up
         self._resync = True
         return self._output(state, message, tool, None)

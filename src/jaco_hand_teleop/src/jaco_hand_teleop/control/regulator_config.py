@@ -27,6 +27,8 @@ class RegulatorConfig:
     pi_k_i: float = param(-0.2154, unit="per step", low=-1.0, high=1.0)
     pi_k_p: float = param(0.3197, unit="per step", low=0.0, high=1.0, low_open=True)
     track_orientation: bool = param(False)
+    feedforward: bool = param(True, doc="add the palm's filtered velocity to the tracking command")
+    feedforward_cutoff: float = param(5.0, unit="Hz", low=0.0, high=15.0, low_open=True)
     # camera -> robot base: looked up in tf (base_link -> the observation's frame) by the node
     motion_scale: float = param(0.5, unit="1", low=0.0, high=5.0, low_open=True)
     # hand input
