@@ -4,6 +4,7 @@
        seen there (config/calibrate_camera_mount.yaml), then writes config/camera_mount.yaml and ends the launch.
        roslaunch launch/calibrate_camera_mount.launch [camera:=kinect|realsense|external] [arm:=kinova|pybullet]
                       [depth:=... camera_info:=...] -->
+  <env name="OPENBLAS_NUM_THREADS" value="1"/>  <!-- more BLAS threads stall tiny solves on a busy machine (tools/env.sh) -->
   <arg name="camera" default="kinect" doc="kinect | realsense | synthetic_camera | external"/>
   <arg name="arm" default="kinova" doc="kinova | pybullet"/>
   <arg name="variant" default="j2n6s300"/>

@@ -3,8 +3,10 @@
        simulated time, the session's overrides (config/demo.yaml) and session_report, which prints what happened
        and ends the launch.
        roslaunch launch/demo.launch [mode:=tracking|joystick] [real_time_factor:=0.5] [gui:=true] [rviz:=true] -->
+  <env name="OPENBLAS_NUM_THREADS" value="1"/>  <!-- more BLAS threads stall tiny solves on a busy machine (tools/env.sh) -->
   <arg name="variant" default="j2n6s300"/>
   <arg name="mode" default="tracking"/>
+  <arg name="detector" default="in_camera" doc="in_camera: the synthetic camera node detects the hand itself (no image serialisation: image -> command 65 vs 176 ms median, bench_latency); depth: the hand_detector node"/>
   <arg name="gui" default="false" doc="PyBullet window (needs a display)"/>
   <arg name="rviz" default="false" doc="rviz with the arm, the palm/target/tool markers and the cube (needs a display)"/>
   <arg name="real_time_factor" default="1.0" doc="simulated seconds per wall second: 1.0 is real time; 0.5 gives the synthetic camera and the detector more of a busy machine"/>
@@ -16,6 +18,7 @@
     <arg name="arm" value="pybullet"/>
     <arg name="variant" value="$(arg variant)"/>
     <arg name="mode" value="$(arg mode)"/>
+    <arg name="detector" value="$(arg detector)"/>
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="gui" value="$(arg gui)"/>
     <arg name="sim_time" value="true"/>

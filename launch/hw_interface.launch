@@ -6,6 +6,7 @@
        The arm driver is the only required node of the shipped launches: when a client (camera, detector,
        regulator) dies, hw_interface stays up, its watchdog stops the arm and it waits for the next command; when
        hw_interface itself dies the launch ends, as nothing can move the arm any more. -->
+  <env name="OPENBLAS_NUM_THREADS" value="1"/>  <!-- more BLAS threads stall tiny solves on a busy machine (tools/env.sh) -->
   <arg name="type" default="pybullet" doc="backend: pybullet | kinova | kinova_ros (a running kinova-ros driver)"/>
   <arg name="gui" default="false" doc="PyBullet window (needs a display)"/>
   <arg name="sim_time" default="false" doc="the loop publishes /clock and sets /use_sim_time"/>

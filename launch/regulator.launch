@@ -1,6 +1,7 @@
 <launch>
   <!-- The regulator node with its parameters (config/regulator.yaml); optionally the scripted hand as input.
        roslaunch launch/regulator.launch [scripted_hand:=true] [mode:=tracking|joystick] -->
+  <env name="OPENBLAS_NUM_THREADS" value="1"/>  <!-- more BLAS threads stall tiny solves on a busy machine (tools/env.sh) -->
   <arg name="scripted_hand" default="false" doc="publish a scripted hand on /hand (no detector needed)"/>
   <arg name="mode" default="tracking"/>
   <rosparam command="load" file="$(dirname)/../config/regulator.yaml"/>

@@ -8,12 +8,13 @@
        for the project's cameras (and external with mount:=true) config/camera_mount.yaml says where camera_link is;
        measure it or run calibrate_camera_mount once. The arm moves only while an engaged hand is tracked;
        it stops when the hand is lost, on /hw_interface/hold, and when a node dies (the hw_interface watchdog). -->
+  <env name="OPENBLAS_NUM_THREADS" value="1"/>  <!-- more BLAS threads stall tiny solves on a busy machine (tools/env.sh) -->
   <arg name="camera" default="kinect"
        doc="kinect (libfreenect) | realsense (pyrealsense2) | synthetic_camera (the synthetic person) | external"/>
   <arg name="depth" default="/camera/depth/image_raw" doc="depth topic (16UC1 [mm] or 32FC1 [m])"/>
   <arg name="camera_info" default="/camera/depth/camera_info" doc="the depth image's CameraInfo topic"/>
   <arg name="rgb" default="/camera/rgb/image_raw" doc="RGB topic (registered to depth when both are used)"/>
-  <arg name="detector" default="depth" doc="depth | landmarks (MediaPipe hand landmarks on the RGB image, e.g. camera:=webcam)"/>
+  <arg name="detector" default="depth" doc="depth | landmarks (MediaPipe hand landmarks on the RGB image, e.g. camera:=webcam) | in_camera (camera:=synthetic_camera only: the camera node runs the depth detector itself)"/>
   <arg name="rgb_camera_info" default="/camera/rgb/camera_info" doc="with detector:=landmarks: the RGB CameraInfo"/>
   <arg name="aligned_depth" default="" doc="with detector:=landmarks: depth registered to the RGB image (optional)"/>
   <arg name="mount" default="false" doc="with camera:=external: publish base -> camera_link (config/camera_mount.yaml)"/>
@@ -33,7 +34,10 @@
     <arg name="sim_time" value="$(arg sim_time)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
   </include>
-  <include file="$(dirname)/$(arg camera).launch" unless="$(eval camera == 'external')"/>
+  <include file="$(dirname)/$(arg camera).launch" unless="$(eval camera == 'external' or detector == 'in_camera')"/>
+  <include file="$(dirname)/synthetic_camera.launch" if="$(eval detector == 'in_camera')">
+    <arg name="detect_in_process" value="true"/>
+  </include>
   <include file="$(dirname)/external.launch" if="$(eval camera == 'external')">
     <arg name="mount" value="$(arg mount)"/>
   </include>

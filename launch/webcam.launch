@@ -4,6 +4,7 @@
        roslaunch launch/webcam.launch [device:=0|/dev/video2|clip.mp4] [loop:=true] [calibration_file:=ost.yaml]
        A played file ends the launch at its end unless loop:=true. Where the camera is mounted: config/camera_mount.yaml
        (static tf base -> camera_link -> camera_rgb_optical_frame; mount:=false when something else publishes it). -->
+  <env name="OPENBLAS_NUM_THREADS" value="1"/>  <!-- more BLAS threads stall tiny solves on a busy machine (tools/env.sh) -->
   <arg name="device" default="" doc="camera index, /dev/videoN, or a video file path (default: config/webcam.yaml)"/>
   <arg name="loop" default="" doc="true: a video file starts over at its end"/>
   <arg name="calibration_file" default="" doc="camera_calibration YAML (default: config/webcam.yaml)"/>

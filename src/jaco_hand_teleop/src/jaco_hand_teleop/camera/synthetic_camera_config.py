@@ -16,3 +16,4 @@ class SyntheticCameraConfig:
     noise: bool = param(True)
     publish_rgb: bool = param(True)
     seed: int = param(0, low=0, high=2 ** 31 - 1)
+    detect_in_process: bool = param(False)   # also detect the hand and publish /hand (the hand_detector sub-section)
