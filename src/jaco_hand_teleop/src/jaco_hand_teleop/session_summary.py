@@ -36,6 +36,10 @@ class SessionSummary:
     rates: Dict[str, float]                # [Hz] topic -> mean rate
     hand_latency_median: Optional[float]   # [s] image stamp -> detection received
     hand_latency_p99: Optional[float]
+    hand_losses: int = 0                   # changes of the regulator's state to hand_lost
+    hand_left: int = 0                     # the synthetic hand left the view (truth: shown -> not shown)
+    hand_unseen: int = 0                   # stretches without a detected hand longer than loss_timeout, hand shown
+    loss_timeout: Optional[float] = None   # [s] input older than this is a loss (hand_lost_periods x the period)
 
     @property
     def engaged(self) -> bool:
@@ -63,6 +67,7 @@ class SessionRecorder:
     object_heights: List[float] = field(default_factory=list)
     topic_times: Dict[str, List[float]] = field(default_factory=dict)
     hand_latencies: List[float] = field(default_factory=list)   # [s]
+    hand_arrivals: List[Tuple[float, bool]] = field(default_factory=list)   # (t, a hand detected) per /hand
 
     def tick(self, topic: str, t: float) -> None:
         self.topic_times.setdefault(topic, []).append(t)
@@ -89,11 +94,30 @@ class SessionRecorder:
             kept.append((t, state))
         return kept, dropouts
 
+    def _real_losses(self, end: float, loss_timeout: Optional[float]) -> Tuple[int, int]:
+        """(times the true hand left the view, stretches longer than ``loss_timeout`` [s] between detected hands,
+        or from the last one to ``end``, in which the true hand did not leave): the losses a regulator should
+        report. The truth is keyed by image stamp, the arrivals by receive time, both on the session's clock; a
+        leave up to ``loss_timeout`` before a stretch began (the last image's latency) is that stretch's cause."""
+        shown = [self.truth[stamp].present for stamp in sorted(self.truth)]
+        leave_times = [stamp * 1e-9 for stamp, before, after in zip(sorted(self.truth)[1:], shown, shown[1:])
+                       if before and not after]
+        if loss_timeout is None:
+            return len(leave_times), 0
+        seen = [t for t, present in sorted(self.hand_arrivals) if present]
+        unseen = 0
+        for a, b in zip(seen, seen[1:] + [end]):
+            if b - a > loss_timeout and not any(a - loss_timeout <= t <= b for t in leave_times):
+                unseen += 1
+        return len(leave_times), unseen
+
     def _state_at(self, t: float) -> Optional[str]:
         index = bisect.bisect_right([s for s, _ in self.states], t) - 1
         return self.states[index][1] if index >= 0 else None
 
-    def summary(self, start: float, end: float) -> SessionSummary:
+    def summary(self, start: float, end: float, lost_periods: Optional[float] = None) -> SessionSummary:
+        """The figures; ``lost_periods``: input older than this many camera periods (the median /hand arrival
+        interval, as the regulator measures it) is a loss, for counting the real losses (None: not counted)."""
         palm_errors, agree, detected, false = [], [], 0, 0
         for stamp, truth in self.truth.items():
             found = self.detections.get(stamp)
@@ -124,6 +148,10 @@ class SessionRecorder:
                  if len(times) > 1 and times[-1] > times[0]}
         shown = sum(1 for o in self.truth.values() if o.present)
         states, dropouts = self._without_dropouts()
+        arrivals = np.diff(sorted(t for t, _ in self.hand_arrivals))
+        loss_timeout = None if lost_periods is None or not arrivals.size else lost_periods * float(np.median(arrivals))
+        left, unseen = self._real_losses(end, loss_timeout)
+        losses = sum(1 for _, state in self.states if state == "hand_lost")   # add_state keeps changes only
         return SessionSummary(
             duration=end - start, frames_truth=shown, frames_detected=detected, false_detections=false,
             palm_error_median=_median(palm_errors),
@@ -134,7 +162,8 @@ class SessionRecorder:
             tool_travel=travel, gripper_switches=tuple((t - start, g, tool_at(t)) for t, g in self.gripper),
             object_rise=(max(heights) - heights[0]) if heights else None, rates=rates,
             hand_latency_median=_median(self.hand_latencies),
-            hand_latency_p99=float(np.percentile(self.hand_latencies, 99)) if self.hand_latencies else None)
+            hand_latency_p99=float(np.percentile(self.hand_latencies, 99)) if self.hand_latencies else None,
+            hand_losses=losses, hand_left=left, hand_unseen=unseen, loss_timeout=loss_timeout)
 
 
 def _mm(value: Optional[float]) -> str:
@@ -151,6 +180,9 @@ def format_summary(s: SessionSummary) -> List[str]:
                      + ("n/a" if s.open_agreement is None else f"{100 * s.open_agreement:.1f} %"))
     lines.append("regulator: " + (" -> ".join(f"{state} ({t:.1f} s)" for t, state in s.states) or "no status")
                  + (f"; {s.dropouts} brief hand dropouts (arm stopped, then resumed)" if s.dropouts else ""))
+    lines.append(f"hand losses: {s.hand_losses} (real: the hand left the view {s.hand_left} x"
+                 + ("" if s.loss_timeout is None else
+                    f", unseen longer than {s.loss_timeout * 1e3:.0f} ms {s.hand_unseen} x") + ")")
     lines.append(f"tool: travelled {s.tool_travel:.3f} m; distance to target while tracking median "
                  f"{_mm(s.tracking_error_median)}, max {_mm(s.tracking_error_max)}")
     lines.append("gripper: " + ("; ".join(f"{'closed' if g > 0.5 else 'open'} at {t:.1f} s"
