@@ -61,21 +61,22 @@ def test_an_object_that_barely_moved_was_not_picked_up():
 
 
 def test_hand_losses_are_counted_beside_the_real_ones():
-    """30 Hz frames for 4 s: the hand shown from 0.5 s, undetected for 0.3 s from 1.5 s (longer than 6 periods,
-    0.2 s) and for 0.1 s from 2.5 s (shorter), gone from 3.5 s; the regulator lost it twice."""
+    """30 Hz frames for 4.5 s: the hand shown from 0.5 s, undetected for 0.3 s from 0.6 s (before engagement: no
+    loss), for 0.3 s from 1.5 s (longer than 6 periods, 0.2 s) and for 0.1 s from 2.5 s (shorter), gone from 3.5 s;
+    the regulator lost it twice."""
     rec, period = SessionRecorder(), 1.0 / 30.0
-    for i in range(120):
+    for i in range(135):
         t = i * period
         shown = 0.5 <= t < 3.5
         rec.truth[round(t * 1e9)] = hand(t, [0, 0, 0.7]) if shown else HandObservation.absent(t)
-        detected = shown and not (1.5 <= t < 1.8) and not (2.5 <= t < 2.6)
+        detected = shown and not (0.6 <= t < 0.9) and not (1.5 <= t < 1.8) and not (2.5 <= t < 2.6)
         rec.hand_arrivals.append((t + 0.02, detected))   # each arrives 20 ms after its stamp
-    for t, state in [(0.0, "idle"), (0.6, "engaging"), (1.0, "tracking"), (1.72, "hand_lost"), (1.85, "tracking"),
+    for t, state in [(0.0, "idle"), (0.55, "engaging"), (1.0, "tracking"), (1.72, "hand_lost"), (1.85, "tracking"),
                      (3.72, "hand_lost")]:
         rec.add_state(t, state)
-    s = rec.summary(0.0, 4.0, lost_periods=6.0)
+    s = rec.summary(0.0, 4.5, lost_periods=6.0)
     assert abs(s.loss_timeout - 0.2) < 1e-9
     assert (s.hand_losses, s.hand_left, s.hand_unseen) == (2, 1, 1)
     assert "hand losses: 2 (real: the hand left the view 1 x, unseen longer than 200 ms 1 x)" \
         in format_summary(s)
-    assert rec.summary(0.0, 4.0).hand_unseen == 0   # without the regulator's setting: not counted
+    assert rec.summary(0.0, 4.5).hand_unseen == 0   # without the regulator's setting: not counted

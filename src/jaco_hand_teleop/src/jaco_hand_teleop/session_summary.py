@@ -13,6 +13,7 @@ from jaco_hand_teleop.hand_observation import HandObservation
 
 LIFT_SUCCESS = 0.10   # [m] the object counts as picked up when it rose this much above where it started
 DROPOUT = 0.5         # [s] a hand_lost this short, back to the same state after it, counts as a dropout
+ENGAGED = ("tracking", "joystick", "singularity", "joint_limit")   # states in which a loss is a hand_lost
 
 
 @dataclass(frozen=True)
@@ -96,20 +97,22 @@ class SessionRecorder:
 
     def _real_losses(self, end: float, loss_timeout: Optional[float]) -> Tuple[int, int]:
         """(times the true hand left the view, stretches longer than ``loss_timeout`` [s] between detected hands,
-        or from the last one to ``end``, in which the true hand did not leave): the losses a regulator should
-        report. The truth is keyed by image stamp, the arrivals by receive time, both on the session's clock; a
+        or from the last one to ``end``, in which the true hand did not leave), each counted only when the
+        regulator was engaged as it began: the losses a regulator should report. The truth is keyed by image stamp, the arrivals by receive time, both on the session's clock; a
         leave up to ``loss_timeout`` before a stretch began (the last image's latency) is that stretch's cause."""
         shown = [self.truth[stamp].present for stamp in sorted(self.truth)]
         leave_times = [stamp * 1e-9 for stamp, before, after in zip(sorted(self.truth)[1:], shown, shown[1:])
                        if before and not after]
+        left = sum(1 for t in leave_times if self._state_at(t) in ENGAGED)
         if loss_timeout is None:
-            return len(leave_times), 0
+            return left, 0
         seen = [t for t, present in sorted(self.hand_arrivals) if present]
         unseen = 0
         for a, b in zip(seen, seen[1:] + [end]):
-            if b - a > loss_timeout and not any(a - loss_timeout <= t <= b for t in leave_times):
+            if b - a > loss_timeout and self._state_at(a) in ENGAGED \
+                    and not any(a - loss_timeout <= t <= b for t in leave_times):
                 unseen += 1
-        return len(leave_times), unseen
+        return left, unseen
 
     def _state_at(self, t: float) -> Optional[str]:
         index = bisect.bisect_right([s for s, _ in self.states], t) - 1
