@@ -23,10 +23,9 @@ from jaco_hand_teleop.camera.intrinsics import KINECT_V1_DEPTH
 from jaco_hand_teleop.camera.renderer import render_scene
 from jaco_hand_teleop.config_loading import load_config, load_yaml_section
 from jaco_hand_teleop.detection.candidate_segmentation import find_candidates
-from jaco_hand_teleop.detection.depth_image import prepare_depth
 from jaco_hand_teleop.detection.detector_config import DetectorConfig
 from jaco_hand_teleop.detection.hand_parts import extract_hand_parts
-from jaco_hand_teleop.detection.hand_detector import MAX_REFINED, HandDetector
+from jaco_hand_teleop.detection.hand_detector import MAX_REFINED, HandDetector, detector_depth_image
 from jaco_hand_teleop.detection.palm_choice import choice_weights
 from jaco_hand_teleop.detection.palm_chooser import recentred
 
@@ -41,7 +40,7 @@ def palm_choice_group(depth_mm: np.ndarray, truth, detector: HandDetector):
     """(cues N x 3, good N bools) of the nearest candidate with a palm hypothesis whose full-resolution palm
     centre (the detector's refinement started there) lies within GOOD_PALM of the true palm, laterally; or None."""
     cam, cfg = detector.intrinsics, detector.cfg
-    image = prepare_depth(depth_mm, cam.width, cam.height, cfg.coarse_step, cfg.min_range, cfg.max_range)
+    image = detector_depth_image(depth_mm, cam, cfg)
     u, v = cam.project(truth.position)
     for candidate in itertools.islice(find_candidates(image, cam.fx, cam.fy, cfg), MAX_REFINED):
         h = candidate.hypotheses

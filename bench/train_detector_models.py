@@ -30,10 +30,9 @@ from jaco_hand_teleop.config_loading import load_config, load_yaml_section
 from jaco_hand_teleop.detection import openness_model, palm_chooser
 from jaco_hand_teleop.detection.boosted_trees import BoostedTrees
 from jaco_hand_teleop.detection.candidate_segmentation import find_candidates
-from jaco_hand_teleop.detection.depth_image import prepare_depth
 from jaco_hand_teleop.detection.detector_config import DetectorConfig
 from jaco_hand_teleop.detection.detector_models import BUILTIN_FILES, MODEL_DIR
-from jaco_hand_teleop.detection.hand_detector import MAX_REFINED, HandDetector
+from jaco_hand_teleop.detection.hand_detector import MAX_REFINED, HandDetector, detector_depth_image
 
 CONFIG = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "config", "detector.yaml")
 BENCH_SEED = 2026
@@ -73,7 +72,7 @@ def chooser_rows(job):
     focal = float(np.sqrt(CAM.fx * CAM.fy))
     features, labels = [], []
     for depth_mm, truth in _frames(seed, count):
-        image = prepare_depth(depth_mm, CAM.width, CAM.height, cfg.coarse_step, cfg.min_range, cfg.max_range)
+        image = detector_depth_image(depth_mm, CAM, cfg)
         if truth.present:
             u, v = CAM.project(truth.position)
         for index, candidate in enumerate(find_candidates(image, CAM.fx, CAM.fy, cfg)):
@@ -100,9 +99,10 @@ def openness_rows(job):
         found = detector.detect(depth_mm, 0.0)
         if not (truth.present and found.observation.present):
             continue
-        image = prepare_depth(depth_mm, CAM.width, CAM.height, cfg.coarse_step, cfg.min_range, cfg.max_range)
+        image = detector_depth_image(depth_mm, CAM, cfg)
         features.append(openness_model.openness_features(image, found.openness, found.pose,
-                                                         found.parts.palm_radius_m(detector.focal), detector.focal))
+                                                         found.parts.palm_radius_m(detector.focal), detector.focal,
+                                                         found.parts.arm_direction))
         labels.append(truth.is_open)
     return np.array(features).reshape(-1, len(openness_model.FEATURE_NAMES)), np.array(labels, bool)
 

@@ -5,7 +5,10 @@ hand_detector:
   # and camera_info = /camera/depth/camera_info; publishes /hand and /hand_detector/debug_image (rgb8).
   min_range: 0.4            # [m] nearer readings are holes (Kinect v1 minimum)
   max_range: 4.0            # [m] farther readings are holes
-  coarse_step: 4            # [px] sub-sampling of the coarse search image
+  coarse_spacing: 0.0069    # [rad] angle between coarse search samples (4 px at the Kinect's 580 px focal length)
+  dense_fraction: 0.6       # [0..1] fewer readings than this among the pixels near readings: a sparse image
+                            #     (active stereo at range, e.g. RealSense SR305 ~20 %), whose holes are filled
+  hole_fill: 0.02           # [m] in a sparse image, gaps up to ~2x this wide (at 1 m) inside a surface are filled
   jump_base: 0.02           # [m] depth step that separates two objects
   jump_per_m2: 0.01         # [1/m] growth of that step with depth squared
   max_hand_distance: 2.0   # [m] the user's hand is nearer than this (farther objects are background)
@@ -15,7 +18,8 @@ hand_detector:
   min_free_outline: 0.5      # [0..1] share of the outline bordering holes or farther objects
   min_palm_radius: 0.02     # [m] inscribed palm radius limits of a hand
   max_palm_radius: 0.065    # [m]
-  arm_prior: below          # below: the arm leaves the raised hand downwards in the image; none
+  arm_prior: silhouette     # silhouette: the arm leaves the hand where its silhouette is attached (body, image
+                            # border) or its depth grows, any direction; below: always downwards; none
   thick_radius: 0.03        # [m] parts wider than this (radius) are palm or arm, never a finger
   palm_search_radius: 0.09  # [m] the palm centre is looked for this far from the palm's top
   # Scored choice of the palm among the silhouette's width maxima (bench/calibrate_detector.py, seeds 7 and 8:

@@ -25,7 +25,7 @@ def test_the_yaml_sets_every_parameter_and_loads():
     assert load_config(DetectorConfig, values, section="hand_detector") == DetectorConfig()
 
 
-@pytest.mark.parametrize("values, key", [({"coarse_step": 0}, "coarse_step"), ({"arm_prior": "left"}, "arm_prior"),
+@pytest.mark.parametrize("values, key", [({"coarse_spacing": 0}, "coarse_spacing"), ({"arm_prior": "left"}, "arm_prior"),
                                          ({"min_range": 2.0, "max_range": 1.0}, "max_range"),
                                          ({"no_such_key": 1}, "no_such_key")])
 def test_bad_values_name_the_key(values, key):

@@ -152,7 +152,7 @@ def test_a_fist_seen_from_a_palm_centre_on_its_forearm_is_still_closed():
 
     from jaco_hand_teleop.camera.hand_model import wrist_point
     from jaco_hand_teleop.detection.candidate_segmentation import find_candidates
-    from jaco_hand_teleop.detection.depth_image import prepare_depth
+    from jaco_hand_teleop.detection.hand_detector import detector_depth_image
     from jaco_hand_teleop.detection.hand_parts import extract_hand_parts
     from jaco_hand_teleop.detection.openness_classifier import classify_openness
     from jaco_hand_teleop.detection.palm_pose import estimate_palm_pose
@@ -161,10 +161,10 @@ def test_a_fist_seen_from_a_palm_centre_on_its_forearm_is_still_closed():
     direction = np.array([0.1, 0.9, -0.42]) / np.linalg.norm([0.1, 0.9, -0.42])
     frame = render_scene(Scene(hand=hand, forearm_direction=tuple(direction)), CAM, np.random.default_rng(0),
                          with_rgb=False)
-    image = prepare_depth(frame.depth_mm, CAM.width, CAM.height, cfg.coarse_step, cfg.min_range, cfg.max_range)
+    image = detector_depth_image(frame.depth_mm, CAM, cfg)
     u, v = CAM.project(wrist_point(hand.position, hand.orientation) + 0.08 * direction)
     candidate = next(iter(find_candidates(image, CAM.fx, CAM.fy, cfg)))
-    on_forearm = dataclasses.replace(candidate, centre=(int(v // cfg.coarse_step), int(u // cfg.coarse_step)))
+    on_forearm = dataclasses.replace(candidate, centre=(int(v // cfg.coarse_step(CAM.fx)), int(u // cfg.coarse_step(CAM.fx))))
     parts = extract_hand_parts(image, on_forearm, np.sqrt(CAM.fx * CAM.fy), cfg)
     openness = classify_openness(parts, estimate_palm_pose(parts, CAM, cfg), CAM, cfg)
     assert openness.reach > cfg.open_reach and openness.finger_area < cfg.open_finger_area

@@ -163,33 +163,37 @@ def _tilted(rng: np.random.Generator, max_angle_deg: float) -> Tuple[float, floa
     return tuple(float(v) for v in rot.as_quat())
 
 
-def _arm_pose(rng: np.random.Generator, max_angle_deg: float, forearm_toward_camera_deg: float):
+def _arm_pose(rng: np.random.Generator, max_angle_deg: float, forearm_toward_camera_deg: float,
+              forearm_away_deg: float = 55.0):
     """Palm orientation and forearm direction (wrist -> elbow), drawn together until the wrist is in range:
-    each draw takes the forearm's elevation, its sideways component and the palm's three tilt angles, in this
-    order, so a seed gives the same poses."""
+    each draw takes the forearm's elevation (-``forearm_toward_camera_deg`` .. ``forearm_away_deg`` [deg] from
+    straight down), its sideways component and the palm's three tilt angles, in this order, so a seed gives the
+    same poses."""
     for _ in range(MAX_POSE_DRAWS):
-        elevation = np.radians(rng.uniform(-forearm_toward_camera_deg, 55.0))   # > 0: backwards, < 0: towards camera
+        elevation = np.radians(rng.uniform(-forearm_toward_camera_deg, forearm_away_deg))  # > 0: backwards
         side = rng.uniform(-0.4, 0.4)
         direction = (float(side), float(np.cos(elevation)), float(np.sin(elevation)))
         orientation = _tilted(rng, max_angle_deg)
         if wrist_in_range(orientation, direction):
             return orientation, direction
-    raise ValueError(f"no palm tilt up to {max_angle_deg} deg with a forearm up to {forearm_toward_camera_deg} deg "
-                     f"towards the camera fits the wrist ranges (extension {WRIST_EXTENSION_RANGE_DEG} deg, "
+    raise ValueError(f"no palm tilt up to {max_angle_deg} deg with a forearm from {forearm_toward_camera_deg} deg "
+                     f"towards the camera to {forearm_away_deg} deg away fits the wrist ranges (extension {WRIST_EXTENSION_RANGE_DEG} deg, "
                      f"deviation {WRIST_DEVIATION_RANGE_DEG} deg) in {MAX_POSE_DRAWS} draws")
 
 
 def random_scene(rng: np.random.Generator, distance=(0.5, 1.2), max_angle_deg: float = 40.0,
                  p_absent: float = 0.1, p_closed: float = 0.5, p_partial: float = 0.1,
                  torso_depth=(0.05, 0.6), forearm_toward_camera_deg: float = 45.0,
-                 intrinsics: CameraIntrinsics = KINECT_V1_DEPTH) -> Scene:
+                 intrinsics: CameraIntrinsics = KINECT_V1_DEPTH, forearm_away_deg: float = 55.0) -> Scene:
     """A random scene for tests and benchmarks.
 
     The palm centre lies in the image at ``distance`` [m] (a range), tilted up to ``max_angle_deg`` about each
     camera axis; with ``p_partial`` it lies within 25 px of the image border (fingers or palm cut off); it is a
     fist (openness 0..0.15) with ``p_closed``, else open (0.85..1). With ``p_absent`` there is no hand (half of
     those scenes still show the body). The forearm points down and back (up to 55 deg from straight down), or up
-    to ``forearm_toward_camera_deg`` towards the camera, sideways up to about 22 deg; palm tilt and forearm are
+    to ``forearm_toward_camera_deg`` towards the camera (``forearm_away_deg`` > 55 with a negative
+    ``forearm_toward_camera_deg``: the hand points at the camera, the forearm going back), sideways up to about
+    22 deg; palm tilt and forearm are
     drawn together and redrawn until the wrist lies within its anatomical ranges (WRIST_EXTENSION_RANGE_DEG,
     WRIST_DEVIATION_RANGE_DEG: see wrist_angles), so the extreme tilts come with the forearms a wrist allows. The
     torso front is ``torso_depth`` [m] behind the palm, or farther when the elbow would otherwise be inside the
@@ -214,7 +218,7 @@ def random_scene(rng: np.random.Generator, distance=(0.5, 1.2), max_angle_deg: f
     position = tuple(float(c) for c in intrinsics.back_project(u, v, z))
     closed = rng.random() < p_closed
     openness = float(rng.uniform(0.0, 0.15) if closed else rng.uniform(0.85, 1.0))
-    orientation, direction = _arm_pose(rng, max_angle_deg, forearm_toward_camera_deg)
+    orientation, direction = _arm_pose(rng, max_angle_deg, forearm_toward_camera_deg, forearm_away_deg)
     hand = HandPose(position, orientation, openness)
     depth_offset = float(rng.uniform(*torso_depth))
     lateral_offset = (float(rng.uniform(0.1, 0.3)), float(rng.uniform(0.2, 0.4)))

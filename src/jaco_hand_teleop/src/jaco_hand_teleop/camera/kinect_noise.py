@@ -49,10 +49,12 @@ def _random_slice(bank: np.ndarray, shape, rng: np.random.Generator) -> np.ndarr
     return bank[start:start + size].reshape(shape)
 
 
-def projector_columns(inverse_depth: np.ndarray, fx: float, first_column: int = 0) -> np.ndarray:
-    """Column [px] at which the projector sees each pixel's surface (``first_column`` = column of [:, 0])."""
+def projector_columns(inverse_depth: np.ndarray, fx: float, first_column: int = 0,
+                      baseline: float = BASELINE) -> np.ndarray:
+    """Column [px] at which the projector (or a second imager), ``baseline`` [m] to the right, sees each pixel's
+    surface (``first_column`` = column of [:, 0])."""
     cols = np.arange(first_column, first_column + inverse_depth.shape[1], dtype=np.float32)
-    return cols - np.float32(fx * BASELINE) * inverse_depth
+    return cols - np.float32(fx * baseline) * inverse_depth
 
 
 def min_from_right(proj_u: np.ndarray, right: Optional[np.ndarray] = None) -> np.ndarray:

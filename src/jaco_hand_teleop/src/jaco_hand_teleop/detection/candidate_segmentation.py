@@ -9,6 +9,7 @@ from typing import Iterator, List, Optional, Tuple
 import cv2
 import numpy as np
 
+from jaco_hand_teleop.detection.arm_direction import DOWN, arm_direction
 from jaco_hand_teleop.detection.depth_image import DepthImage
 from jaco_hand_teleop.detection.detector_config import DetectorConfig
 from jaco_hand_teleop.detection.outline_distance import outline_distance
@@ -35,6 +36,7 @@ class HandCandidate:
     radius_px: float                # [coarse px] the same radius in pixels
     centre: Tuple[int, int]         # (row, col) [coarse px] of the palm's inscribed disc
     hypotheses: PalmHypotheses      # where else the palm could be (rows, cols [coarse px] in the image)
+    arm_direction: Tuple[float, float] = DOWN  # unit (row, col) from the palm towards the arm
 
 
 def split_at_depth_jumps(depth: np.ndarray, jump_base: float, jump_per_m2: float) -> np.ndarray:
@@ -129,14 +131,16 @@ class _Evaluator:
             for part_box, part in self.components(band, box):
                 measured = self.measure(part_box, part)
                 if measured is not None and measured[0] <= self.cfg.max_hand_area:
-                    found.extend(c for c in [self.shape_candidate(part_box, part, *measured[:2])] if c is not None)
+                    found.extend(c for c in [self.shape_candidate(part_box, part, *measured[:2], True)]
+                                 if c is not None)
             if found:
                 return found
         return []
 
-    def shape_candidate(self, box: Tuple[int, int, int, int], sub: np.ndarray, area: float,
-                        near: float) -> Optional[HandCandidate]:
-        """The component as a candidate if it stands free of the scene and its palm radius fits a hand."""
+    def shape_candidate(self, box: Tuple[int, int, int, int], sub: np.ndarray, area: float, near: float,
+                        banded: bool = False) -> Optional[HandCandidate]:
+        """The component as a candidate if it stands free of the scene and its palm radius fits a hand;
+        ``banded``: it is a depth band of a larger object (a hand joined to a body in view)."""
         wr0, wc0 = self.offset
         touches = (box[0] + wr0 == 0, box[1] + wc0 == 0, box[2] + wr0 == self.shape[0],
                    box[3] + wc0 == self.shape[1])
@@ -149,7 +153,10 @@ class _Evaluator:
         surface = np.where(closed, cv2.dilate(np.where(sub, depth, 0), GAP_KERNEL), 0)
         metres_per_px = surface * np.float32(self.length_scale)
         radius_m = dist * metres_per_px
-        local = palm_hypotheses(radius_m, metres_per_px, surface, self.cfg)
+        # the arm of a hand joined to a body in view goes down to it; a free one enters from the image border
+        widest = divmod(int(np.argmax(np.where(radius_m <= self.cfg.max_palm_radius, radius_m, 0))), sub.shape[1])
+        arm = arm_direction(sub, touches, widest) if self.cfg.arm_prior == "silhouette" and not banded else DOWN
+        local = palm_hypotheses(radius_m, metres_per_px, surface, self.cfg, arm)
         row, col = palm_peak(local, self.cfg)
         radius = float(radius_m[row, col])
         if not self.cfg.min_palm_radius <= radius <= self.cfg.max_palm_radius:
@@ -158,7 +165,8 @@ class _Evaluator:
         hypotheses = replace(local, rows=local.rows + full_box[0], cols=local.cols + full_box[1])
         return HandCandidate(box=full_box, mask=sub, near=near, far=float(z.max()), area=area,
                              palm_radius=radius, radius_px=float(dist[row, col]),
-                             centre=(full_box[0] + int(row), full_box[1] + int(col)), hypotheses=hypotheses)
+                             centre=(full_box[0] + int(row), full_box[1] + int(col)), hypotheses=hypotheses,
+                             arm_direction=arm)
 
 
 def find_candidates(image: DepthImage, fx: float, fy: float, cfg: DetectorConfig,

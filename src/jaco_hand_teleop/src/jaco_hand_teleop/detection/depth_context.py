@@ -5,7 +5,8 @@ from typing import Tuple
 import numpy as np
 
 RING_RADII = (0.03, 0.05, 0.075, 0.10, 0.13, 0.17, 0.22)  # [m] in the plane at the point's depth
-RING_DIRECTIONS = 12   # samples per ring, evenly spaced, the first one straight down the image
+RING_DIRECTIONS = 12   # samples per ring, evenly spaced, the first one towards the arm (straight down the image
+                       # for an arm below the hand)
 HOLE = 0.5             # [m] value of a sample without a reading: far behind
 OFF_IMAGE = -1.0       # value of a sample outside the image: unknown
 NEAREST = -0.3         # [m] nearer samples are clipped to this
@@ -27,11 +28,15 @@ def context_names(prefix: str) -> Tuple[str, ...]:
 
 
 def ring_samples(rows: np.ndarray, cols: np.ndarray, depth: np.ndarray, focal: float,
-                 shape: Tuple[int, int]) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
+                 shape: Tuple[int, int], arm_direction: Tuple[float, float] = (1.0, 0.0)
+                 ) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(rows, cols, inside), each N x K: the pixels [px] of the ring samples around the N points (``rows``,
-    ``cols``) [px] at ``depth`` [m] (N,) in an image of ``shape`` with focal length ``focal`` [px]; inside is
-    False for samples beyond the image border (their rows/cols are clipped into it)."""
-    offsets = RING_OFFSETS
+    ``cols``) [px] at ``depth`` [m] (N,) in an image of ``shape`` with focal length ``focal`` [px], the rings
+    turned so that their first direction is ``arm_direction`` (unit (row, col), palm -> arm: the samples are the
+    same whichever way the arm enters the image); inside is False for samples beyond the image border (their
+    rows/cols are clipped into it)."""
+    down, right = np.asarray(arm_direction, float), np.array([-arm_direction[1], arm_direction[0]], float)
+    offsets = RING_OFFSETS[:, :1] * down + RING_OFFSETS[:, 1:] * right
     scale = focal / np.asarray(depth, dtype=np.float64)  # [px per m]
     sample_rows = np.round(np.asarray(rows)[:, None] + offsets[None, :, 0] * scale[:, None]).astype(np.intp)
     sample_cols = np.round(np.asarray(cols)[:, None] + offsets[None, :, 1] * scale[:, None]).astype(np.intp)

@@ -1,6 +1,8 @@
 """Parameters of the hand detector (declared once; the YAML is config/detector.yaml)."""
 from dataclasses import dataclass
 
+import numpy as np
+
 from jaco_hand_teleop.config_loading import param
 
 
@@ -12,7 +14,15 @@ class DetectorConfig:
 
     min_range: float = param(0.4, unit="m", low=0.0, doc="readings nearer than this are treated as holes")
     max_range: float = param(4.0, unit="m", low=0.1, doc="readings farther than this are treated as holes")
-    coarse_step: int = param(4, unit="px", low=1, high=8, doc="sub-sampling of the coarse search image")
+    coarse_spacing: float = param(0.0069, unit="rad", low=0.001, high=0.03,
+                                  doc="angle between the samples of the coarse search image (4 px of a 580 px "
+                                      "focal length): the same in metres at any resolution")
+    dense_fraction: float = param(0.6, low=0.0, high=1.0,
+                                  doc="an image with fewer readings than this share of the pixels near readings is "
+                                      "sparse (active stereo at range): its holes are filled first")
+    hole_fill: float = param(0.02, unit="m", low=0.0, high=0.05,
+                             doc="in a sparse image, gaps up to about twice this wide (at 1 m) inside a surface are "
+                                 "filled with the nearer side's depth")
     jump_base: float = param(0.02, unit="m", low=0.001, high=0.5,
                              doc="depth step between neighbouring coarse pixels that separates two objects")
     jump_per_m2: float = param(0.01, unit="1/m", low=0.0, high=0.5,
@@ -28,8 +38,10 @@ class DetectorConfig:
                                     doc="share of a hand's outline that must border holes or farther objects")
     min_palm_radius: float = param(0.02, unit="m", low=0.0, doc="smallest inscribed palm radius of a hand")
     max_palm_radius: float = param(0.065, unit="m", low=0.01, doc="largest inscribed palm radius of a hand")
-    arm_prior: str = param("below", choices=("below", "none"),
-                           doc="below: the arm leaves the raised hand downwards in the image; none: no prior")
+    arm_prior: str = param("silhouette", choices=("silhouette", "below", "none"),
+                           doc="silhouette: the arm leaves the hand where the silhouette is attached to the scene "
+                               "(body, image border) or where its depth grows, in any direction; below: always "
+                               "downwards in the image; none: no prior")
     thick_radius: float = param(0.03, unit="m", low=0.005, high=0.1,
                                 doc="parts with a larger inscribed radius are palm or arm, never a finger")
     palm_search_radius: float = param(0.09, unit="m", low=0.01, high=0.5,
@@ -77,6 +89,14 @@ class DetectorConfig:
                                   doc="a hand farther than this from the prediction starts a new track")
     track_timeout: float = param(0.5, unit="s", low=0.0, high=10.0,
                                  doc="after this long without a hand the track is dropped (full search)")
+
+    def coarse_step(self, focal: float) -> int:
+        """[px] sub-sampling of the coarse search image for a camera of focal length ``focal`` [px]."""
+        return int(np.clip(round(self.coarse_spacing * focal), 1, 16))
+
+    def hole_fill_px(self, focal: float) -> int:
+        """[px] half-width of the hole filling window for a camera of focal length ``focal`` [px]."""
+        return int(round(0.5 * self.hole_fill * focal))
 
     def __post_init__(self):
         if self.max_range <= self.min_range:

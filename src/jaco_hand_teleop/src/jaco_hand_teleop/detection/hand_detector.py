@@ -8,7 +8,7 @@ import numpy as np
 
 from jaco_hand_teleop.camera.intrinsics import CameraIntrinsics
 from jaco_hand_teleop.detection.candidate_segmentation import HandCandidate, find_candidates
-from jaco_hand_teleop.detection.depth_image import InvalidDepthImage, prepare_depth
+from jaco_hand_teleop.detection.depth_image import DepthImage, InvalidDepthImage, prepare_depth
 from jaco_hand_teleop.detection.detector_config import DetectorConfig
 from jaco_hand_teleop.detection.detector_models import DetectorModels, load_detector_models
 from jaco_hand_teleop.detection.hand_parts import HandParts, extract_hand_parts
@@ -54,6 +54,14 @@ def palm_centre(pose: PalmPose, is_open: bool, cfg: DetectorConfig) -> np.ndarra
     return pose.disc_centroid + offset * ray
 
 
+def detector_depth_image(depth: np.ndarray, intrinsics: CameraIntrinsics, cfg: DetectorConfig) -> DepthImage:
+    """The validated :class:`DepthImage` the detector searches (coarse step and hole filling for the camera's
+    focal length). Raises InvalidDepthImage."""
+    focal = float(np.sqrt(intrinsics.fx * intrinsics.fy))
+    return prepare_depth(depth, intrinsics.width, intrinsics.height, cfg.coarse_step(focal), cfg.min_range,
+                         cfg.max_range, cfg.hole_fill_px(focal), cfg.dense_fraction)
+
+
 class HandDetector:
     """Detects the palm in depth images of the camera ``intrinsics``, with the learned ``models`` (default: those
     ``cfg`` names; loading them raises ModelFileError naming the parameter)."""
@@ -70,7 +78,7 @@ class HandDetector:
         Never raises on bad input: an unusable image gives an absent observation with status and message."""
         cfg, cam = self.cfg, self.intrinsics
         try:
-            image = prepare_depth(depth, cam.width, cam.height, cfg.coarse_step, cfg.min_range, cfg.max_range)
+            image = detector_depth_image(depth, cam, cfg)
         except InvalidDepthImage as exc:
             return Detection(HandObservation.absent(stamp), "invalid image", message=str(exc))
         if image.valid_fraction < MIN_VALID_FRACTION:
@@ -147,6 +155,7 @@ class HandDetector:
             pose = estimate_palm_pose(parts, cam, cfg)
             openness = classify_openness(parts, pose, cam, cfg)
             if models.openness is not None:
-                openness = models.openness.classify(image, openness, pose, radius, self.focal)
+                openness = models.openness.classify(image, openness, pose, radius, self.focal,
+                                                    parts.arm_direction)
             return (parts, openness, pose if openness.is_open else fist_pose(pose), radius), examined
         return None, examined

@@ -41,6 +41,7 @@ class HandParts:
     fingers: np.ndarray       # bool: parts thinner than finger_width_ratio * palm_radius near the palm
     forearm: np.ndarray       # bool: thick parts farther than forearm_distance_ratio * palm_radius
     radial: np.ndarray        # float32 [palm radii] distance of each pixel from the centre
+    arm_direction: Tuple[float, float] = (1.0, 0.0)  # unit (row, col): the candidate's, palm -> arm
 
     def palm_radius_m(self, focal: float) -> float:
         """[m] the palm radius at the palm surface's depth, for a camera of focal length ``focal`` [px]."""
@@ -90,20 +91,20 @@ def _thick_parts(mask: np.ndarray, distance: np.ndarray, radius: float, cfg: Det
 
 
 def _arm_direction(mask: np.ndarray, distance: np.ndarray, centre: Tuple[float, float], radius: float,
-                   cfg: DetectorConfig) -> Optional[np.ndarray]:
+                   prior: Tuple[float, float], cfg: DetectorConfig) -> Optional[np.ndarray]:
     """Unit (row, col) direction from ``centre`` [crop px] to the forearm: the mean of the thick parts
-    (thicker than fingers) beyond ``cfg.forearm_distance_ratio`` palm radii, below the centre only with the
-    "below" arm prior (fingers held together are as thick as the arm; straight down when there are none in the
-    crop); None without the prior when there are none."""
+    (thicker than fingers) beyond ``cfg.forearm_distance_ratio`` palm radii, only on the side of the candidate's
+    arm direction ``prior`` (unit (row, col)) unless the arm prior is "none" (fingers held together are as thick
+    as the arm; ``prior`` itself when there are none in the crop); None without the prior when there are none."""
     grid_r, grid_c = np.ogrid[:mask.shape[0], :mask.shape[1]]
-    below = grid_r - centre[0]
+    rows, cols = grid_r - centre[0], grid_c - centre[1]
     arm = mask & (distance > cfg.finger_width_ratio * radius) \
-        & (below ** 2 + (grid_c - centre[1]) ** 2 > (cfg.forearm_distance_ratio * radius) ** 2)
-    if cfg.arm_prior == "below":
-        arm &= below > 0
+        & (rows ** 2 + cols ** 2 > (cfg.forearm_distance_ratio * radius) ** 2)
+    if cfg.arm_prior != "none":
+        arm &= rows * prior[0] + cols * prior[1] > 0
     moments = cv2.moments(arm.view(np.uint8), binaryImage=True)
     if moments["m00"] == 0:
-        return np.array([1.0, 0.0]) if cfg.arm_prior == "below" else None  # below: the prior's straight down
+        return np.array(prior, float) if cfg.arm_prior != "none" else None
     direction = np.array([moments["m01"] / moments["m00"] - centre[0], moments["m10"] / moments["m00"] - centre[1]])
     norm = np.linalg.norm(direction)
     return direction / norm if norm > 1e-9 else None
@@ -196,7 +197,7 @@ def extract_hand_parts(image: DepthImage, candidate: HandCandidate, focal: float
         if moved < 1.0:
             break
     opened = _thick_parts(mask, distance, radius, cfg)
-    direction = _arm_direction(mask, distance, centre, radius, cfg)
+    direction = _arm_direction(mask, distance, centre, radius, candidate.arm_direction, cfg)
     walked = _palm_towards_forearm(direction, mask & ~opened, depth, width, best, centre, radius, cfg)
     if walked != centre:
         centre = walked
@@ -204,7 +205,7 @@ def extract_hand_parts(image: DepthImage, candidate: HandCandidate, focal: float
         if radius <= 0:
             return None
         opened = _thick_parts(mask, distance, radius, cfg)
-        direction = _arm_direction(mask, distance, centre, radius, cfg)
+        direction = _arm_direction(mask, distance, centre, radius, candidate.arm_direction, cfg)
     radial = np.sqrt((grid_r - centre[0]) ** 2 + (grid_c - centre[1]) ** 2).astype(np.float32) / radius
     surface = depth[(radial <= SURFACE_DISC) & mask & (depth > 0)]
     if surface.size == 0:
@@ -215,4 +216,4 @@ def extract_hand_parts(image: DepthImage, candidate: HandCandidate, focal: float
         forearm &= (grid_r - centre[0]) * direction[0] + (grid_c - centre[1]) * direction[1] > 0
     return HandParts(origin=(crop[0], crop[1]), step=step, depth=depth, mask=mask, distance=distance,
                      centre=centre, palm_radius=radius * step, surface_depth=float(np.median(surface)), fingers=fingers,
-                     forearm=forearm, radial=radial)
+                     forearm=forearm, radial=radial, arm_direction=candidate.arm_direction)

@@ -26,14 +26,14 @@ def hypothesis_features(image: DepthImage, candidate: HandCandidate, index: int,
                         cfg: DetectorConfig) -> np.ndarray:
     """One row of FEATURE_NAMES per palm hypothesis of the ``index``-th (nearest first) ``candidate`` in the
     coarse ``image``, for a camera of focal length ``focal`` [px]: the scored cues ([m], [score]) and, on rings
-    around the hypothesis, the depth relative to it [m] and whether the sample is on the candidate (1/0,
+    around the hypothesis turned towards the candidate's arm, the depth relative to it [m] and whether the sample is on the candidate (1/0,
     OFF_IMAGE beyond the image border)."""
     hyp = candidate.hypotheses
     count = hyp.rows.size
     depth = image.coarse[hyp.rows, hyp.cols].astype(np.float64)
     depth = np.where(depth > 0, depth, candidate.near)
     coarse_focal = focal / image.step
-    samples = ring_samples(hyp.rows, hyp.cols, depth, coarse_focal, image.coarse.shape)
+    samples = ring_samples(hyp.rows, hyp.cols, depth, coarse_focal, image.coarse.shape, candidate.arm_direction)
     rows, cols, inside = samples
     box = candidate.box
     in_box = (rows >= box[0]) & (rows < box[2]) & (cols >= box[1]) & (cols < box[3])
