@@ -18,8 +18,8 @@ hand_detector:
   min_free_outline: 0.5      # [0..1] share of the outline bordering holes or farther objects
   min_palm_radius: 0.02     # [m] inscribed palm radius limits of a hand
   max_palm_radius: 0.065    # [m]
-  arm_prior: silhouette     # silhouette: the arm leaves the hand where its silhouette is attached (body, image
-                            # border) or its depth grows, any direction; below: always downwards; none
+  arm_prior: silhouette     # silhouette: a free-standing silhouette's arm leaves it where it runs out of the image
+                            # (any side), else downwards; below: always downwards; none: no prior
   thick_radius: 0.03        # [m] parts wider than this (radius) are palm or arm, never a finger
   palm_search_radius: 0.09  # [m] the palm centre is looked for this far from the palm's top
   # Scored choice of the palm among the silhouette's width maxima (bench/calibrate_detector.py, seeds 7 and 8:

@@ -39,9 +39,9 @@ class DetectorConfig:
     min_palm_radius: float = param(0.02, unit="m", low=0.0, doc="smallest inscribed palm radius of a hand")
     max_palm_radius: float = param(0.065, unit="m", low=0.01, doc="largest inscribed palm radius of a hand")
     arm_prior: str = param("silhouette", choices=("silhouette", "below", "none"),
-                           doc="silhouette: the arm leaves the hand where the silhouette is attached to the scene "
-                               "(body, image border) or where its depth grows, in any direction; below: always "
-                               "downwards in the image; none: no prior")
+                           doc="silhouette: a free-standing silhouette's arm leaves it where it runs out of the "
+                               "image (any side), else downwards; below: always downwards in the image; none: no "
+                               "prior")
     thick_radius: float = param(0.03, unit="m", low=0.005, high=0.1,
                                 doc="parts with a larger inscribed radius are palm or arm, never a finger")
     palm_search_radius: float = param(0.09, unit="m", low=0.01, high=0.5,
