@@ -9,6 +9,8 @@ synthetic_camera:
   noise: true                    # Kinect sensor model (quantisation, shadows, edge holes, 0.4-4 m range)
   publish_rgb: true              # also render and publish /camera/rgb/image_raw
   seed: 0                        # seed of the noise and of the random scenes
+  detect_in_process: false       # also run the hand detector on each frame and publish /hand (parameters: the
+                                 # hand_detector sub-section, config/detector.yaml; launch detect_in_process:=true)
   routine:                       # absent, hold still (engage), moves along x, y, z, fist, open, leave; repeat
     start: [0.0, 0.0, 0.7]       # [m] palm centre while holding still (middle of the view, 0.7 m away)
     amplitude: 0.1               # [m] length of each out-and-back move

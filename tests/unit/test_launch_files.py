@@ -32,8 +32,15 @@ def test_teleop_in_simulation_and_the_demo_on_top_of_it(monkeypatch):
     sim = _load("teleop.launch", "camera:=synthetic_camera", "arm:=pybullet", monkeypatch=monkeypatch)
     assert {n.name for n in sim.nodes} >= {"synthetic_camera", "hw_interface"}
     assert sim.params["/hw_interface/type"].value == "pybullet"
+    assert "hand_detector" in {n.name for n in sim.nodes}
+    assert sim.params["/synthetic_camera/detect_in_process"].value is False
+    in_camera = _load("teleop.launch", "camera:=synthetic_camera", "arm:=pybullet", "detector:=in_camera",
+                      monkeypatch=monkeypatch)   # the camera node detects: no hand_detector, its parameters there
+    assert {n.name for n in in_camera.nodes} == {n.name for n in sim.nodes} - {"hand_detector"}
+    assert in_camera.params["/synthetic_camera/detect_in_process"].value is True
+    assert "/synthetic_camera/hand_detector/max_range" in in_camera.params
     demo = _load("demo.launch", monkeypatch=monkeypatch)
-    assert {n.name for n in demo.nodes} == {n.name for n in sim.nodes} | {"session_report"}
+    assert {n.name for n in demo.nodes} == {n.name for n in in_camera.nodes} | {"session_report"}
     assert demo.params["/use_sim_time"].value is True
 
 
