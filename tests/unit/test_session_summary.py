@@ -1,6 +1,7 @@
 """The session summary the demo prints: figures from hand-made streams with known answers."""
 import numpy as np
 
+from jaco_hand_teleop.control.hand_input_timing import HandInputTiming
 from jaco_hand_teleop.hand_observation import HandObservation
 from jaco_hand_teleop.session_summary import SessionRecorder, format_summary
 
@@ -74,9 +75,9 @@ def test_hand_losses_are_counted_beside_the_real_ones():
     for t, state in [(0.0, "idle"), (0.55, "engaging"), (1.0, "tracking"), (1.72, "hand_lost"), (1.85, "tracking"),
                      (3.72, "hand_lost")]:
         rec.add_state(t, state)
-    s = rec.summary(0.0, 4.5, lost_periods=6.0)
-    assert abs(s.loss_timeout - 0.2) < 1e-9
+    s = rec.summary(0.0, 4.5, HandInputTiming((0.01, 0.1), 1.25, 6.0))   # the loss timeout: 6 periods
+    assert np.allclose(s.loss_timeouts, (0.2, 0.2))   # the period measured on the arrivals before the first hand
     assert (s.hand_losses, s.hand_left, s.hand_unseen) == (2, 1, 1)
-    assert "hand losses: 2 (real: the hand left the view 1 x, unseen longer than 200 ms 1 x)" \
+    assert "hand losses: 2 (real: the hand left the view 1 x, unseen longer than the loss timeout (200 ms) 1 x)" \
         in format_summary(s)
     assert rec.summary(0.0, 4.5).hand_unseen == 0   # without the regulator's setting: not counted

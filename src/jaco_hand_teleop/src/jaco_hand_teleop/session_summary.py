@@ -9,6 +9,7 @@ from typing import Dict, List, Optional, Tuple
 
 import numpy as np
 
+from jaco_hand_teleop.control.hand_input_timing import HandInputTiming
 from jaco_hand_teleop.hand_observation import HandObservation
 
 LIFT_SUCCESS = 0.10   # [m] the object counts as picked up when it rose this much above where it started
@@ -39,8 +40,8 @@ class SessionSummary:
     hand_latency_p99: Optional[float]
     hand_losses: int = 0                   # changes of the regulator's state to hand_lost
     hand_left: int = 0                     # the synthetic hand left the view (truth: shown -> not shown)
-    hand_unseen: int = 0                   # stretches without a detected hand longer than loss_timeout, hand shown
-    loss_timeout: Optional[float] = None   # [s] input older than this is a loss (hand_lost_periods x the period)
+    hand_unseen: int = 0                   # stretches without a detected hand longer than the loss timeout
+    loss_timeouts: Optional[Tuple[float, float]] = None   # [s] lowest, highest loss timeout those were judged by
 
     @property
     def engaged(self) -> bool:
@@ -95,32 +96,39 @@ class SessionRecorder:
             kept.append((t, state))
         return kept, dropouts
 
-    def _real_losses(self, end: float, loss_timeout: Optional[float]) -> Tuple[int, int]:
-        """(times the true hand left the view, stretches longer than ``loss_timeout`` [s] between detected hands,
-        or from the last one to ``end``, in which the true hand did not leave), each counted only when the
-        regulator was engaged as it began: the losses a regulator should report. The truth is keyed by image stamp, the arrivals by receive time, both on the session's clock; a
-        leave up to ``loss_timeout`` before a stretch began (the last image's latency) is that stretch's cause."""
+    def _real_losses(self, end: float, timing: Optional[HandInputTiming]):
+        """(times the true hand left the view, stretches between detected hands (or from the last one to
+        ``end``) longer than the loss timeout in which the true hand did not leave, (lowest, highest) timeout
+        [s] or None), each counted only when the regulator was engaged as it began: the losses a regulator
+        should report. The loss timeout at each detected hand is ``timing``'s (the regulator's own measure of
+        the camera period) after the arrivals so far. The truth is keyed by image stamp, the arrivals by
+        receive time, both on the session's clock; a leave up to the timeout before a stretch began (the last
+        image's latency) is that stretch's cause."""
         shown = [self.truth[stamp].present for stamp in sorted(self.truth)]
         leave_times = [stamp * 1e-9 for stamp, before, after in zip(sorted(self.truth)[1:], shown, shown[1:])
                        if before and not after]
         left = sum(1 for t in leave_times if self._state_at(t) in ENGAGED)
-        if loss_timeout is None:
-            return left, 0
-        seen = [t for t, present in sorted(self.hand_arrivals) if present]
+        if timing is None:
+            return left, 0, None
+        seen = []   # (arrival of a detected hand, the loss timeout then)
+        for t, present in sorted(self.hand_arrivals):
+            timing.arrived(t, t)
+            if present:
+                seen.append((t, timing.lost_after))
         unseen = 0
-        for a, b in zip(seen, seen[1:] + [end]):
-            if b - a > loss_timeout and self._state_at(a) in ENGAGED \
-                    and not any(a - loss_timeout <= t <= b for t in leave_times):
+        for (a, limit), b in zip(seen, [t for t, _ in seen[1:]] + [end]):
+            if b - a > limit and self._state_at(a) in ENGAGED and not any(a - limit <= t <= b for t in leave_times):
                 unseen += 1
-        return left, unseen
+        limits = [limit for _, limit in seen]
+        return left, unseen, (min(limits), max(limits)) if limits else None
 
     def _state_at(self, t: float) -> Optional[str]:
         index = bisect.bisect_right([s for s, _ in self.states], t) - 1
         return self.states[index][1] if index >= 0 else None
 
-    def summary(self, start: float, end: float, lost_periods: Optional[float] = None) -> SessionSummary:
-        """The figures; ``lost_periods``: input older than this many camera periods (the median /hand arrival
-        interval, as the regulator measures it) is a loss, for counting the real losses (None: not counted)."""
+    def summary(self, start: float, end: float, timing: Optional[HandInputTiming] = None) -> SessionSummary:
+        """The figures; ``timing``: a fresh HandInputTiming with the regulator's settings, to count the real
+        losses by its loss timeout (None: misses are not counted)."""
         palm_errors, agree, detected, false = [], [], 0, 0
         for stamp, truth in self.truth.items():
             found = self.detections.get(stamp)
@@ -151,9 +159,7 @@ class SessionRecorder:
                  if len(times) > 1 and times[-1] > times[0]}
         shown = sum(1 for o in self.truth.values() if o.present)
         states, dropouts = self._without_dropouts()
-        arrivals = np.diff(sorted(t for t, _ in self.hand_arrivals))
-        loss_timeout = None if lost_periods is None or not arrivals.size else lost_periods * float(np.median(arrivals))
-        left, unseen = self._real_losses(end, loss_timeout)
+        left, unseen, loss_timeouts = self._real_losses(end, timing)
         losses = sum(1 for _, state in self.states if state == "hand_lost")   # add_state keeps changes only
         return SessionSummary(
             duration=end - start, frames_truth=shown, frames_detected=detected, false_detections=false,
@@ -166,7 +172,7 @@ class SessionRecorder:
             object_rise=(max(heights) - heights[0]) if heights else None, rates=rates,
             hand_latency_median=_median(self.hand_latencies),
             hand_latency_p99=float(np.percentile(self.hand_latencies, 99)) if self.hand_latencies else None,
-            hand_losses=losses, hand_left=left, hand_unseen=unseen, loss_timeout=loss_timeout)
+            hand_losses=losses, hand_left=left, hand_unseen=unseen, loss_timeouts=loss_timeouts)
 
 
 def _mm(value: Optional[float]) -> str:
@@ -183,9 +189,11 @@ def format_summary(s: SessionSummary) -> List[str]:
                      + ("n/a" if s.open_agreement is None else f"{100 * s.open_agreement:.1f} %"))
     lines.append("regulator: " + (" -> ".join(f"{state} ({t:.1f} s)" for t, state in s.states) or "no status")
                  + (f"; {s.dropouts} brief hand dropouts (arm stopped, then resumed)" if s.dropouts else ""))
+    timeouts = "" if s.loss_timeouts is None else \
+        "-".join(sorted({f"{v * 1e3:.0f}" for v in s.loss_timeouts}, key=float))
     lines.append(f"hand losses: {s.hand_losses} (real: the hand left the view {s.hand_left} x"
-                 + ("" if s.loss_timeout is None else
-                    f", unseen longer than {s.loss_timeout * 1e3:.0f} ms {s.hand_unseen} x") + ")")
+                 + ("" if s.loss_timeouts is None else
+                    f", unseen longer than the loss timeout ({timeouts} ms) {s.hand_unseen} x") + ")")
     lines.append(f"tool: travelled {s.tool_travel:.3f} m; distance to target while tracking median "
                  f"{_mm(s.tracking_error_median)}, max {_mm(s.tracking_error_max)}")
     lines.append("gripper: " + ("; ".join(f"{'closed' if g > 0.5 else 'open'} at {t:.1f} s"
