@@ -7,27 +7,18 @@ in-limit start. Success: our FK of the answer within 1 mm and 0.01 rad (position
 joint limits. Usage: bench_go_to_pose.py [N=200 per arm] [ARM ...] (arms: tests/unit/control_arms.ARM_MODELS)."""
 import os
 import sys
-import time
 
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests", "unit"))
-from bench_ik import kdl_nr_jl  # noqa: E402
+from bench_ik import kdl_nr_jl, score  # noqa: E402
 from control_arms import ARM_MODELS  # noqa: E402
 from jaco_hand_teleop.kinematic_chain import KinematicChain  # noqa: E402
 from jaco_hand_teleop.control.global_ik import GlobalIkSettings, solve_global_ik  # noqa: E402
 from jaco_hand_teleop.control.iterative_ik import random_configuration  # noqa: E402
-from jaco_hand_teleop.control.pose_error import pose_error  # noqa: E402
 
 SETTINGS = GlobalIkSettings()
 FINITE_CONTINUOUS = 2.0 * np.pi   # [rad] range given to TRAC-IK for continuous joints
-
-
-def success(chain, target, q) -> bool:
-    if q is None or not np.all(np.isfinite(q)) or not chain.within_limits(q):
-        return False
-    e = pose_error(target, chain.fk(q))
-    return bool(np.linalg.norm(e[:3]) <= 1e-3 and (chain.dof < 6 or np.linalg.norm(e[3:]) <= 0.01))
 
 
 def ours(chain):
@@ -93,13 +84,8 @@ def main(argv) -> int:
         if tracik is not None:
             solvers.append(("TRAC-IK (pytracik, Speed)", tracik))
         for label, solve in solvers:
-            ok, times = 0, []
-            for target, start in cases:
-                t0 = time.perf_counter()
-                q = solve(target, start)
-                times.append(time.perf_counter() - t0)
-                ok += success(chain, target, q)
-            t = np.array(times) * 1e3
+            ok, times = score(chain, solve, cases)
+            t = times * 1e3
             print(f"{name:18s} {label:30s} {100.0 * ok / n:7.1f}% {np.median(t):12.2f} {np.percentile(t, 99):9.2f}",
                   flush=True)
     return 0

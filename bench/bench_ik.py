@@ -25,10 +25,22 @@ CONTINUOUS_RANGE = 2.0 * np.pi  # [rad] bounds given to solvers that need finite
 
 
 def success(chain, target, q) -> bool:
+    """Our FK of ``q`` within 1 mm and 0.01 rad of ``target`` (position only under 6 DOF), inside the limits."""
     if q is None or not np.all(np.isfinite(q)) or not chain.within_limits(q):
         return False
     e = pose_error(target, chain.fk(q))
-    return bool(np.linalg.norm(e[:3]) <= 1e-3 and np.linalg.norm(e[3:]) <= 0.01)
+    return bool(np.linalg.norm(e[:3]) <= 1e-3 and (chain.dof < 6 or np.linalg.norm(e[3:]) <= 0.01))
+
+
+def score(chain, solve, cases):
+    """(successes, solve times [s]) of ``solve(target, start)`` over the (target, start) ``cases``."""
+    ok, times = 0, []
+    for target, start in cases:
+        t0 = time.perf_counter()
+        q = solve(target, start)
+        times.append(time.perf_counter() - t0)
+        ok += success(chain, target, q)
+    return ok, np.array(times)
 
 
 def ours(chain, settings):
@@ -124,13 +136,8 @@ def main(argv) -> int:
           f"success = within 1 mm and 0.01 rad, inside the joint limits")
     print(f"{'solver':38s} {'success':>9s} {'median [us]':>12s} {'p99 [us]':>10s}")
     for name, solve in solvers:
-        ok, times = 0, []
-        for target, start in cases:
-            t0 = time.perf_counter()
-            q = solve(target, start)
-            times.append(time.perf_counter() - t0)
-            ok += success(chain, target, q)
-        t = np.array(times) * 1e6
+        ok, times = score(chain, solve, cases)
+        t = times * 1e6
         print(f"{name:38s} {100.0 * ok / n:8.1f}% {np.median(t):12.0f} {np.percentile(t, 99):10.0f}", flush=True)
     return 0
 
